@@ -44,7 +44,7 @@ inline Quat quatFromRotationVector(const Vec3& rv) {
 
 /// Cardan angles of the sequence x-y'-z'' (roll about x, then pitch about the new y, then yaw
 /// about the newest z) such that R = Rx(rx) * Ry(ry) * Rz(rz). Returns (rx, ry, rz) in rad; ry in
-/// [-pi/2, pi/2]. The same sequence is used for 6-DOF bushings (Bryant angles).
+/// [-pi/2, pi/2] (angle channels; the 6-DOF bushings use the rotation vector instead).
 inline Vec3 cardanXYZ(const Mat3& R) {
   const double ry = std::asin(std::clamp(R(0, 2), -1.0, 1.0));
   const double rx = std::atan2(-R(1, 2), R(2, 2));

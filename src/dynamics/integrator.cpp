@@ -48,11 +48,17 @@ void applyLoads(const Model& m, State& s, bool first) {
       const CompiledDof& c = L.component[static_cast<size_t>(k)];
       if (c.curve >= 0) val(k) = c.scale * m.curves[static_cast<size_t>(c.curve)].value(s.time);
     }
-    if (L.body_frame) val = s.body_R[static_cast<size_t>(L.point.index)] * val;
+    if (L.body_frame) {  // components in the body axes the scenario gave (not the principal axes)
+      const size_t b = static_cast<size_t>(L.point.index);
+      val = s.body_R[b] * (m.bodies.user_from_principal[b].conjugate() * val);
+    }
     if (L.moment) {
       const size_t b = static_cast<size_t>(L.point.index);
       kin::applyMoment(s, L.point, val);
-      if (!first) work += 0.5 * (s.load_value[i] + val).dot(rotationVector(s.body_q[b] * s.body_q_prev[b].conjugate()));
+      if (!first)
+        work +=
+            0.5 *
+            (s.load_value[i] + val).dot(rotationVector(s.body_q[b] * s.body_q_prev[b].conjugate()));
     } else {
       const Vec3 p = kin::position(s, L.point);
       kin::applyForce(s, L.point, val);
@@ -72,8 +78,9 @@ void applySettleDamping(const Model& m, State& s, bool first) {
   double work = 0;
   const bool on = c > 0;
   for (size_t i = 0; i < m.bodies.size(); ++i) {
-    if (!first) work += 0.5 * (s.settle_f[i].dot(s.body_x[i] - s.body_x_prev[i]) +
-                               s.settle_t[i].dot(rotationVector(s.body_q[i] * s.body_q_prev[i].conjugate())));
+    if (!first)
+      work += 0.5 * (s.settle_f[i].dot(s.body_x[i] - s.body_x_prev[i]) +
+                     s.settle_t[i].dot(rotationVector(s.body_q[i] * s.body_q_prev[i].conjugate())));
     if (!on || m.bodies.fixed[i]) {
       s.settle_f[i].setZero();
       s.settle_t[i].setZero();
@@ -81,7 +88,9 @@ void applySettleDamping(const Model& m, State& s, bool first) {
     }
     const Vec3 f = -c * m.bodies.mass[i] * s.body_v[i];
     const Vec3 t = -c * (s.body_R[i] * m.bodies.inertia[i].cwiseProduct(s.body_w[i]));
-    if (!first) work += 0.5 * (f.dot(s.body_x[i] - s.body_x_prev[i]) + t.dot(rotationVector(s.body_q[i] * s.body_q_prev[i].conjugate())));
+    if (!first)
+      work += 0.5 * (f.dot(s.body_x[i] - s.body_x_prev[i]) +
+                     t.dot(rotationVector(s.body_q[i] * s.body_q_prev[i].conjugate())));
     s.body_f[i] += f;
     s.body_t[i] += t;
     s.settle_f[i] = f;
@@ -161,7 +170,8 @@ void updateEnergies(const Model& m, State& s, bool first) {
   if (!first) {
     double wg = 0;
     const Vec3 g = m.sim.gravity;
-    for (size_t i = 0; i < m.bodies.size(); ++i) wg += m.bodies.mass[i] * g.dot(s.body_x[i] - s.body_x_prev[i]);
+    for (size_t i = 0; i < m.bodies.size(); ++i)
+      wg += m.bodies.mass[i] * g.dot(s.body_x[i] - s.body_x_prev[i]);
     for (size_t i = 0; i < m.nodes.size(); ++i)
       if (m.nodes.tied_body[i] < 0) wg += m.nodes.mass[i] * g.dot(s.node_x[i] - s.node_x_prev[i]);
     s.energy.external_work += wg;
@@ -175,7 +185,8 @@ void updateEnergies(const Model& m, State& s, bool first) {
     corr += 0.5 * m.bodies.mass[i] * s.body_a[i].squaredNorm() * h2;
     const Vec3& I = m.bodies.inertia[i];
     const Vec3& w = s.body_w[i];
-    const Vec3 tau_b = I.cwiseProduct(s.body_R[i].transpose() * s.body_alpha[i]) + w.cross(I.cwiseProduct(w));
+    const Vec3 tau_b =
+        I.cwiseProduct(s.body_R[i].transpose() * s.body_alpha[i]) + w.cross(I.cwiseProduct(w));
     corr += 0.5 * tau_b.dot(tau_b.cwiseQuotient(I)) * h2;
   }
   for (size_t i = 0; i < m.nodes.size(); ++i)
@@ -187,9 +198,11 @@ void updateEnergies(const Model& m, State& s, bool first) {
     e.initial_total = e.kinetic_discrete + e.internal;
   }
   e.supplied = std::max({e.supplied, e.initial_total, e.initial_total + e.external_work});
-  e.scale = std::max({e.scale, e.kinetic + std::abs(e.internal), std::abs(e.external_work), std::abs(e.work_internal)});
+  e.scale = std::max({e.scale, e.kinetic + std::abs(e.internal), std::abs(e.external_work),
+                      std::abs(e.work_internal)});
   e.max_abs_error = std::max(e.max_abs_error, std::abs(e.error()));
-  if (e.scale > 0) e.max_relative_error = std::max(e.max_relative_error, std::abs(e.error()) / e.scale);
+  if (e.scale > 0)
+    e.max_relative_error = std::max(e.max_relative_error, std::abs(e.error()) / e.scale);
 }
 
 }  // namespace

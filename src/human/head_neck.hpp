@@ -19,7 +19,7 @@ struct HeadNeckOptions {
   std::filesystem::path data_dir;        // data/human/head_neck
   SourceLoc loc;                         // the [head_neck] table
   std::string discs = "lumped";          // "lumped" (6-DOF bushings) or "fe" (hexahedral discs)
-  std::string joint_curves = "calibrated";  // rotational disc curves: calibrated | disc_only | whole_segment
+  std::string joint_curves = "calibrated";  // rotational disc curves: calibrated | disc_only | none
   // muscles
   bool muscles = true;
   std::string muscle_model = "spring_dashpot";  // the paper's revised model; "solid": its base model (passive solids)

@@ -336,7 +336,7 @@ Model compile(const Spec& input) {
       const auto q = curveQuantity(it->second);
       if (!kindMatchesQuantity(d.kind, q, rotational))
         throwInputError(d.loc, "motion", owner,
-                        fmt::format("{} is prescribed as a {} but curve '{}' holds a {}", dofname, kindName(d.kind), d.curve,
+                        fmt::format("{} is prescribed by {} but curve '{}' holds a {}", dofname, kindName(d.kind), d.curve,
                                     units::quantityName(q)),
                         {}, fmt::format("a curve whose quantity is the {} of a {}", kindName(d.kind), rotational ? "rotation" : "translation"));
     }

@@ -346,7 +346,9 @@ void compileSolids(CompileContext& ctx, SolidPrep& prep) {
     b.mass = prep.mass[i];
     b.added_mass = prep.added_mass[i];
     b.mass_scaling_dt = s.mass_scaling_dt.value_or(0.0);
-    b.per_element = !b.dt_factor.empty();
+    // per-element outputs: mass scaling, stress channels and the VTK series (von Mises per
+    // hexahedron)
+    b.per_element = !b.dt_factor.empty() || spec.output.vtk || spec.output.report;
     b.work_from_forces = s.material.n_prony > 0;
     b.history_per_element = solids::hex8HistorySize(b.params, b.material);
     const auto outs = referenceOutputs(s, b.reference, b.gauss);

@@ -6,13 +6,13 @@
 #include <sstream>
 
 #include "io/atomic_file.hpp"
-#include "post/s_shape.hpp"
 #include "io/results_writer.hpp"
 #include "io/writers/iso_mme.hpp"
 #include "io/writers/opensim.hpp"
 #include "io/writers/run_channels.hpp"
 #include "io/writers/vtk.hpp"
 #include "post/criteria_config.hpp"
+#include "post/s_shape.hpp"
 #include "post/validation.hpp"
 #include "report/report_writer.hpp"
 #include "run/criteria_eval.hpp"
@@ -54,7 +54,8 @@ io::SurfaceMesh loadBodyMesh(const Model& m, size_t b) {
   const Quat q_user = m.bodies.q0[b] * m.bodies.user_from_principal[b].conjugate();
   const Vec3 origin = m.bodies.x0[b] + m.bodies.q0[b] * m.bodies.user_origin[b];
   if (!m.bodies.mesh_vertices[b].empty()) {
-    for (const Vec3& g : m.bodies.mesh_vertices[b]) mesh.vertices.push_back(q_user.conjugate() * (g - origin));
+    for (const Vec3& g : m.bodies.mesh_vertices[b])
+      mesh.vertices.push_back(q_user.conjugate() * (g - origin));
     mesh.triangles = m.bodies.mesh_triangles[b];
     return mesh;
   }
@@ -66,12 +67,14 @@ io::SurfaceMesh loadBodyMesh(const Model& m, size_t b) {
     const double mass = m.bodies.mass[b];
     if (!(mass > 0)) return mesh;
     Vec3 ax;
-    for (int k = 0; k < 3; ++k) ax(k) = std::sqrt(std::max(1e-8, 2.5 * (I.sum() - 2.0 * I(k)) / mass));
+    for (int k = 0; k < 3; ++k)
+      ax(k) = std::sqrt(std::max(1e-8, 2.5 * (I.sum() - 2.0 * I(k)) / mass));
     const int nu = 16, nv = 8;
     for (int j = 0; j <= nv; ++j)
       for (int i = 0; i < nu; ++i) {
         const double th = kPi * j / nv, ph = 2.0 * kPi * i / nu;
-        const Vec3 pl(ax.x() * std::sin(th) * std::cos(ph), ax.y() * std::sin(th) * std::sin(ph), ax.z() * std::cos(th));
+        const Vec3 pl(ax.x() * std::sin(th) * std::cos(ph), ax.y() * std::sin(th) * std::sin(ph),
+                      ax.z() * std::cos(th));
         const Vec3 g = m.bodies.x0[b] + m.bodies.q0[b] * pl;  // principal axes at the CG
         mesh.vertices.push_back(q_user.conjugate() * (g - origin));
       }
@@ -131,21 +134,28 @@ nlohmann::json reportData(const Model& m, const RunResult& r, const nlohmann::js
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   d["created"] = buf;
   json notes = json::array();
-  notes.push_back(fmt::format("{} steps, dt {:.3g} s, wall {:.3g} s, energy balance error {:.2e} (relative)", r.steps, r.dt_mean,
-                              r.wall_seconds, r.energy.relativeError()));
+  notes.push_back(
+      fmt::format("{} steps, dt {:.3g} s, wall {:.3g} s, energy balance error {:.2e} (relative)",
+                  r.steps, r.dt_mean, r.wall_seconds, r.energy.relativeError()));
   if (summary.contains("criteria")) notes.push_back(summary["criteria"]["note"]);
   if (!r.completed) notes.push_back("the run stopped early: " + r.failure);
   d["notes"] = notes;
   json series = json::array();
   for (size_t c = 0; c < m.channels.size(); ++c) {
-    series.push_back({{"name", m.channels[c].name}, {"unit", m.channels[c].unit}, {"group", group(m.channels[c].name)}, {"values", r.values[c]}});
+    series.push_back({{"name", m.channels[c].name},
+                      {"unit", m.channels[c].unit},
+                      {"group", group(m.channels[c].name)},
+                      {"values", r.values[c]}});
   }
   for (const auto& f : filtered)
     if (f.cfc > 0) {
       std::string unit;
       for (const auto& ch : m.channels)
         if (ch.name == f.name) unit = ch.unit;
-      series.push_back({{"name", f.name + "_cfc" + std::to_string(f.cfc)}, {"unit", unit}, {"group", "filtered (SAE J211)"}, {"values", f.values}});
+      series.push_back({{"name", f.name + "_cfc" + std::to_string(f.cfc)},
+                        {"unit", unit},
+                        {"group", "filtered (SAE J211)"},
+                        {"values", f.values}});
     }
   d["channels"] = {{"time", r.time}, {"series", series}};
   json corridors = json::array();
@@ -163,22 +173,29 @@ nlohmann::json reportData(const Model& m, const RunResult& r, const nlohmann::js
   if (summary.contains("ratings"))
     for (const auto& set : summary["ratings"])
       for (const auto& row : set["channels"])
-        ratings.push_back({{"channel", row["channel"]}, {"corridor", row["description"]}, {"corridor_score", row["corridor_score"]},
-                           {"phase", row["phase"]}, {"magnitude", row["magnitude"]}, {"slope", row["slope"]},
-                           {"overall", row["overall"]}, {"grade", row["grade"]}});
+        ratings.push_back({{"channel", row["channel"]},
+                           {"corridor", row["description"]},
+                           {"corridor_score", row["corridor_score"]},
+                           {"phase", row["phase"]},
+                           {"magnitude", row["magnitude"]},
+                           {"slope", row["slope"]},
+                           {"overall", row["overall"]},
+                           {"grade", row["grade"]}});
   d["ratings"] = ratings;
   json criteria = json::array();
   if (summary.contains("criteria")) {
     const json& c = summary["criteria"];
     for (const char* k : {"NIC", "Nkm", "Nij", "HIC15", "HIC36", "head_3ms"})
       if (c.contains(k))
-        criteria.push_back({{"name", k},
-                            {"value", c[k]["value"]},
-                            {"unit", c[k]["unit"]},
-                            {"time", c[k].value("time", json(nullptr))},
-                            {"limit", c[k].contains("threshold") ? c[k]["threshold"] : c[k].value("limit", json(nullptr))},
-                            {"source", c[k].value("source", std::string())},
-                            {"note", c.value("note", std::string())}});
+        criteria.push_back(
+            {{"name", k},
+             {"value", c[k]["value"]},
+             {"unit", c[k]["unit"]},
+             {"time", c[k].value("time", json(nullptr))},
+             {"limit",
+              c[k].contains("threshold") ? c[k]["threshold"] : c[k].value("limit", json(nullptr))},
+             {"source", c[k].value("source", std::string())},
+             {"note", c.value("note", std::string())}});
     for (const char* sec : {"upper_neck", "lower_neck"})
       if (c.contains(sec))
         for (auto it = c[sec].begin(); it != c[sec].end(); ++it)
@@ -227,16 +244,25 @@ nlohmann::json reportData(const Model& m, const RunResult& r, const nlohmann::js
         for (const auto& p : frame) f.push_back({p.x(), p.y(), p.z()});
         pts.push_back(f);
       }
-      lines.push_back({{"name", l.name}, {"kind", l.kind}, {"group", l.group}, {"points", pts}, {"force", l.force}});
+      lines.push_back({{"name", l.name},
+                       {"kind", l.kind},
+                       {"group", l.group},
+                       {"points", pts},
+                       {"force", l.force}});
     }
-    d["animation"] = {{"time", a.time}, {"bodies", bodies}, {"lines", lines}, {"up", {0, 0, 1}}, {"forward", {1, 0, 0}}};
+    d["animation"] = {{"time", a.time},
+                      {"bodies", bodies},
+                      {"lines", lines},
+                      {"up", {0, 0, 1}},
+                      {"forward", {1, 0, 0}}};
   }
   return d;
 }
 
 }  // namespace
 
-nlohmann::json writeRunOutputs(const Model& m, const RunResult& r, const std::filesystem::path& out) {
+nlohmann::json writeRunOutputs(const Model& m, const RunResult& r,
+                               const std::filesystem::path& out) {
   std::filesystem::create_directories(out);
   io::writeChannelsCsv(out / "channels.csv", m, r);
   nlohmann::json summary = io::makeSummary(m, r);
@@ -250,10 +276,12 @@ nlohmann::json writeRunOutputs(const Model& m, const RunResult& r, const std::fi
       os << "corridors,channel,t_start_s,t_end_s,corridor,phase,magnitude,slope,overall,grade\n";
       for (const auto& set : summary["ratings"])
         for (const auto& row : set["channels"])
-          os << fmt::format("{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{}\n", set["corridors"].get<std::string>(),
-                            row["channel"].get<std::string>(), row["t_start"].get<double>(), row["t_end"].get<double>(),
-                            row["corridor_score"].get<double>(), row["phase"].get<double>(), row["magnitude"].get<double>(),
-                            row["slope"].get<double>(), row["overall"].get<double>(), row["grade"].get<std::string>());
+          os << fmt::format("{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{}\n",
+                            set["corridors"].get<std::string>(), row["channel"].get<std::string>(),
+                            row["t_start"].get<double>(), row["t_end"].get<double>(),
+                            row["corridor_score"].get<double>(), row["phase"].get<double>(),
+                            row["magnitude"].get<double>(), row["slope"].get<double>(),
+                            row["overall"].get<double>(), row["grade"].get<std::string>());
     });
     files.push_back("ratings.csv");
   }
@@ -261,32 +289,38 @@ nlohmann::json writeRunOutputs(const Model& m, const RunResult& r, const std::fi
   // S-shape indicator (post/s_shape.hpp) when the model has the c0c2 and c5t1 channels
   if (ch.count("c0c2") && ch.count("c5t1") && !r.time.empty()) {
     const double thr = 1.0, t_to = 0.15;
-    const post::SShape a = post::detectSShape(r.time, ch.at("c0c2"), ch.at("c5t1"), thr, 0.0, r.time.back());
+    const post::SShape a =
+        post::detectSShape(r.time, ch.at("c0c2"), ch.at("c5t1"), thr, 0.0, r.time.back());
     const post::SShape e = post::detectSShape(r.time, ch.at("c0c2"), ch.at("c5t1"), thr, 0.0, t_to);
-    summary["s_shape"] = {{"detected", a.detected},
-                          {"detected_first_150ms", e.detected},
-                          {"start", a.start},
-                          {"end", a.end},
-                          {"duration", a.duration},
-                          {"max_upper_flexion", a.max_upper_flexion},
-                          {"max_lower_extension", a.max_lower_extension},
-                          {"threshold", thr},
-                          {"units", "s; angles deg"},
-                          {"definition", "samples with c0c2 (head on C2) < -threshold (flexion) and c5t1 (C5 on T1) > +threshold "
-                                         "(extension); start/end: the longest such span; duration: all spans"}};
+    summary["s_shape"] = {
+        {"detected", a.detected},
+        {"detected_first_150ms", e.detected},
+        {"start", a.start},
+        {"end", a.end},
+        {"duration", a.duration},
+        {"max_upper_flexion", a.max_upper_flexion},
+        {"max_lower_extension", a.max_lower_extension},
+        {"threshold", thr},
+        {"units", "s; angles deg"},
+        {"definition",
+         "samples with c0c2 (head on C2) < -threshold (flexion) and c5t1 (C5 on T1) > +threshold "
+         "(extension); start/end: the longest such span; duration: all spans"}};
   }
   std::vector<FilteredChannel> filtered;
   if (uniformTime(r.time)) {
     try {
       filtered = filterChannels(r.time, ch);
-      // channels_filtered.csv: the same columns, each filtered with its class (row 2: units + class)
+      // channels_filtered.csv: the same columns, each filtered with its class (row 2: units +
+      // class)
       io::writeAtomically(out / "channels_filtered.csv", [&](std::ostream& os) {
         os << "time";
         for (const auto& c : m.channels) os << ',' << c.name;
         os << "\ns";
         std::map<std::string, const FilteredChannel*> by;
         for (const auto& f : filtered) by[f.name] = &f;
-        for (const auto& c : m.channels) os << ',' << c.unit << (by[c.name]->cfc ? fmt::format(" CFC{}", by[c.name]->cfc) : " unfiltered");
+        for (const auto& c : m.channels)
+          os << ',' << c.unit
+             << (by[c.name]->cfc ? fmt::format(" CFC{}", by[c.name]->cfc) : " unfiltered");
         os << '\n';
         for (size_t k = 0; k < r.time.size(); ++k) {
           std::string row = fmt::format("{:.9g}", r.time[k]);
@@ -326,12 +360,17 @@ nlohmann::json writeRunOutputs(const Model& m, const RunResult& r, const std::fi
   if (m.output.iso_mme && uniformTime(r.time)) {
     try {
       io::IsoMmeTest meta;
-      meta.test_number = m.output.test_name.empty() ? std::filesystem::path(m.source_file).stem().string() : m.output.test_name;
+      meta.test_number = m.output.test_name.empty()
+                             ? std::filesystem::path(m.source_file).stem().string()
+                             : m.output.test_name;
       meta.title = m.title;
       meta.type_of_test = "Simulation";
-      meta.comments.push_back("necksim " + std::string(NECKSIM_VERSION) + ", scenario " + m.source_file);
+      meta.comments.push_back("necksim " + std::string(NECKSIM_VERSION) + ", scenario " +
+                              m.source_file);
       meta.comments.push_back("raw (unfiltered) channels");
-      io::writeIsoMme(out / "iso_mme", meta, r.time, data, io::loadChannelCodes(std::string(NECKSIM_SOURCE_DIR) + "/data/iso_mme/channel_codes.toml"));
+      io::writeIsoMme(out / "iso_mme", meta, r.time, data,
+                      io::loadChannelCodes(std::string(NECKSIM_SOURCE_DIR) +
+                                           "/data/iso_mme/channel_codes.toml"));
       files.push_back("iso_mme/");
     } catch (const std::exception& e) {
       note_error("ISO-MME", e);
@@ -342,7 +381,8 @@ nlohmann::json writeRunOutputs(const Model& m, const RunResult& r, const std::fi
     for (size_t b = 0; b < anim.bodies.size(); ++b) anim.bodies[b].mesh = loadBodyMesh(m, b);
   if (m.output.vtk && anim.frames() > 0) {
     try {
-      io::writeVtkSeries(out / "vtk", anim);
+      io::SolidFrames solids{anim.hexes, anim.hex_nodes, anim.hex_von_mises};
+      io::writeVtkSeries(out / "vtk", anim, anim.hexes.empty() ? nullptr : &solids);
       files.push_back("vtk/necksim.pvd");
     } catch (const std::exception& e) {
       note_error("VTK", e);
@@ -350,7 +390,8 @@ nlohmann::json writeRunOutputs(const Model& m, const RunResult& r, const std::fi
   }
   if (m.output.report) {
     try {
-      report::writeReport(reportData(m, r, summary, filtered), report::defaultTemplatePath(), out / "report.html");
+      report::writeReport(reportData(m, r, summary, filtered), report::defaultTemplatePath(),
+                          out / "report.html");
       files.push_back("report.html");
     } catch (const std::exception& e) {
       note_error("report.html", e);
@@ -361,8 +402,8 @@ nlohmann::json writeRunOutputs(const Model& m, const RunResult& r, const std::fi
   return summary;
 }
 
-void writeStudyReport(const Model& m, const RunResult& r, const nlohmann::json& summary, const nlohmann::json& studies,
-                      const std::filesystem::path& file) {
+void writeStudyReport(const Model& m, const RunResult& r, const nlohmann::json& summary,
+                      const nlohmann::json& studies, const std::filesystem::path& file) {
   std::vector<FilteredChannel> filtered;
   if (uniformTime(r.time)) filtered = filterChannels(r.time, channelMap(m, r));
   nlohmann::json d = reportData(m, r, summary, filtered);

@@ -8,6 +8,7 @@
 #include "forces/solid_blocks.hpp"
 #include "run/adaptive_step.hpp"
 #include "sensors/sensors.hpp"
+#include "solids/hex8.hpp"
 
 namespace necksim {
 namespace {
@@ -16,12 +17,14 @@ constexpr double kRunawayFactor = 10.0;
 
 // The body or node with the first non-finite value, or the largest kinetic energy.
 std::string culprit(const Model& m, const State& s, bool* nonfinite) {
-  if (std::string hex = forces::solidCulprit(m, s); !hex.empty()) {  // an inverted hexahedron is the cause
+  if (std::string hex = forces::solidCulprit(m, s);
+      !hex.empty()) {  // an inverted hexahedron is the cause
     *nonfinite = true;
     return hex;
   }
   for (size_t i = 0; i < m.bodies.size(); ++i)
-    if (!s.body_x[i].allFinite() || !s.body_v[i].allFinite() || !s.body_w[i].allFinite() || !s.body_q[i].coeffs().allFinite()) {
+    if (!s.body_x[i].allFinite() || !s.body_v[i].allFinite() || !s.body_w[i].allFinite() ||
+        !s.body_q[i].coeffs().allFinite()) {
       *nonfinite = true;
       return fmt::format("body '{}' (defined at {})", m.bodies.name[i], m.bodies.loc[i].str());
     }
@@ -34,7 +37,8 @@ std::string culprit(const Model& m, const State& s, bool* nonfinite) {
   double best = -1;
   std::string who;
   for (size_t i = 0; i < m.bodies.size(); ++i) {
-    const double ke = 0.5 * m.bodies.mass[i] * s.body_v[i].squaredNorm() + 0.5 * s.body_w[i].dot(m.bodies.inertia[i].cwiseProduct(s.body_w[i]));
+    const double ke = 0.5 * m.bodies.mass[i] * s.body_v[i].squaredNorm() +
+                      0.5 * s.body_w[i].dot(m.bodies.inertia[i].cwiseProduct(s.body_w[i]));
     if (ke > best) {
       best = ke;
       who = fmt::format("body '{}' ({:.3g} J)", m.bodies.name[i], ke);
@@ -54,10 +58,13 @@ std::string culprit(const Model& m, const State& s, bool* nonfinite) {
 std::string stepHint(const Model& m, const State& s) {
   std::string hint;
   if (std::isfinite(m.dt.stable)) {
-    hint = fmt::format("the time step {:.4g} s is {:.3g} x the stable step {:.4g} s (controlled by {})", s.dt, s.dt / m.dt.stable,
-                       m.dt.stable, m.dt.controlling);
-    if (m.sim.dt) hint += "; remove simulation.dt to use the stable step, or lower it";
-    else hint += "; lower simulation.dt_safety or check stiff elements and penalties";
+    hint = fmt::format(
+        "the time step {:.4g} s is {:.3g} x the stable step {:.4g} s (controlled by {})", s.dt,
+        s.dt / m.dt.stable, m.dt.stable, m.dt.controlling);
+    if (m.sim.dt)
+      hint += "; remove simulation.dt to use the stable step, or lower it";
+    else
+      hint += "; lower simulation.dt_safety or check stiff elements and penalties";
   } else {
     hint = fmt::format("the time step is {:.4g} s; give a smaller simulation.dt", s.dt);
   }
@@ -69,10 +76,23 @@ std::string stepHint(const Model& m, const State& s) {
 static void initAnimation(const Model& m, io::Animation& a) {
   a = {};
   for (size_t i = 0; i < m.bodies.size(); ++i) a.bodies.push_back({m.bodies.name[i], {}, {}, {}});
-  for (size_t i = 0; i < m.muscles.size(); ++i) a.lines.push_back({m.muscles.name[i], "muscle", m.muscles.group[i], {}, {}});
-  for (size_t i = 0; i < m.ligaments.size(); ++i) a.lines.push_back({m.ligaments.name[i], "ligament", m.ligaments.type[i], {}, {}});
-  for (size_t i = 0; i < m.springs.size(); ++i) a.lines.push_back({m.springs.name[i], "spring", "", {}, {}});
-  for (size_t i = 0; i < m.general_springs.size(); ++i) a.lines.push_back({m.general_springs.name[i], "spring", "", {}, {}});
+  for (size_t i = 0; i < m.muscles.size(); ++i)
+    a.lines.push_back({m.muscles.name[i], "muscle", m.muscles.group[i], {}, {}});
+  for (size_t i = 0; i < m.ligaments.size(); ++i)
+    a.lines.push_back({m.ligaments.name[i], "ligament", m.ligaments.type[i], {}, {}});
+  for (size_t i = 0; i < m.springs.size(); ++i)
+    a.lines.push_back({m.springs.name[i], "spring", "", {}, {}});
+  for (size_t i = 0; i < m.general_springs.size(); ++i)
+    a.lines.push_back({m.general_springs.name[i], "spring", "", {}, {}});
+  int base = 0;  // solids: their nodes in block order
+  for (const auto& B : m.solids.blocks) {
+    for (const auto& h : B.connectivity) {
+      std::array<int, 8> g{};
+      for (size_t k = 0; k < 8; ++k) g[k] = base + h[k];
+      a.hexes.push_back(g);
+    }
+    base += B.node_count;
+  }
 }
 
 static void recordFrame(const Model& m, const State& s, io::Animation& a) {
@@ -85,7 +105,8 @@ static void recordFrame(const Model& m, const State& s, io::Animation& a) {
   size_t line = 0;
   auto path = [&](int p, double force) {
     std::vector<Vec3> pts;
-    for (int k = m.paths.first(static_cast<size_t>(p)); k < m.paths.end(static_cast<size_t>(p)); ++k)
+    for (int k = m.paths.first(static_cast<size_t>(p)); k < m.paths.end(static_cast<size_t>(p));
+         ++k)
       pts.push_back(kin::position(s, m.paths.point[static_cast<size_t>(k)]));
     a.lines[line].points.push_back(std::move(pts));
     a.lines[line].force.push_back(force);
@@ -94,11 +115,32 @@ static void recordFrame(const Model& m, const State& s, io::Animation& a) {
   for (size_t i = 0; i < m.muscles.size(); ++i) path(m.muscles.path[i], s.muscle_force[i]);
   for (size_t i = 0; i < m.ligaments.size(); ++i) path(m.ligaments.path[i], s.ligament_force[i]);
   for (size_t i = 0; i < m.springs.size(); ++i) {
-    a.lines[line].points.push_back({kin::position(s, m.springs.a[i]), kin::position(s, m.springs.b[i])});
+    a.lines[line].points.push_back(
+        {kin::position(s, m.springs.a[i]), kin::position(s, m.springs.b[i])});
     a.lines[line].force.push_back(s.spring_force[i]);
     ++line;
   }
-  for (size_t i = 0; i < m.general_springs.size(); ++i) path(m.general_springs.path[i], s.gspring_force[i]);
+  for (size_t i = 0; i < m.general_springs.size(); ++i)
+    path(m.general_springs.path[i], s.gspring_force[i]);
+  if (!a.hexes.empty()) {
+    std::vector<Vec3> nodes;
+    std::vector<double> vm;
+    for (size_t b = 0; b < m.solids.blocks.size(); ++b) {
+      const auto& B = m.solids.blocks[b];
+      for (int k = 0; k < B.node_count; ++k)
+        nodes.push_back(s.node_x[static_cast<size_t>(B.node_base + k)]);
+      const auto& out = s.solids.blocks[b].per_element;
+      for (size_t e = 0; e < B.connectivity.size(); ++e) {
+        if (e >= out.size()) {
+          vm.push_back(0.0);
+          continue;
+        }
+        vm.push_back(solids::vonMisesStress(out[e].cauchy));
+      }
+    }
+    a.hex_nodes.push_back(std::move(nodes));
+    a.hex_von_mises.push_back(std::move(vm));
+  }
 }
 
 RunResult run(const Model& m, const RunOptions& opt) {
@@ -115,7 +157,8 @@ RunResult run(const Model& m, State& s, const RunOptions& opt) {
   const double interval = m.sim.output_interval;
   const double t_end = m.sim.end_time;
   const double span = t_end - m.sim.start_time;
-  const auto expected = static_cast<size_t>(std::floor((t_end - m.output_start) / interval + 1e-9)) + 1;
+  const auto expected =
+      static_cast<size_t>(std::floor((t_end - m.output_start) / interval + 1e-9)) + 1;
   r.time.reserve(expected);
   for (auto& v : r.values) v.reserve(expected);
   std::vector<double> buf(nc);
@@ -158,7 +201,9 @@ RunResult run(const Model& m, State& s, const RunOptions& opt) {
       r.settling.time = s.time;
       for (size_t b = 0; b < m.bodies.size(); ++b) {
         if (m.bodies.fixed[b] || m.body_three_point[b] >= 0) continue;
-        if (m.body_motion[b] >= 0 && m.motions[static_cast<size_t>(m.body_motion[b])].until > s.time) continue;
+        if (m.body_motion[b] >= 0 &&
+            m.motions[static_cast<size_t>(m.body_motion[b])].until > s.time)
+          continue;
         const double v = s.body_v[b].norm(), w = s.body_w[b].norm();
         if (v > r.settling.max_speed) {
           r.settling.max_speed = v;
@@ -175,25 +220,30 @@ RunResult run(const Model& m, State& s, const RunOptions& opt) {
     // instability watch
     const EnergyState& e = s.energy;
     const double rel = e.scale > 0 ? std::abs(e.error()) / e.scale : 0.0;
-    const bool bad_energy = opt.check_energy && (s.steps - steps0) > 10 && e.scale > 1e-12 && rel > limit;
+    const bool bad_energy =
+        opt.check_energy && (s.steps - steps0) > 10 && e.scale > 1e-12 && rel > limit;
     // runaway: the mechanical energy far above all energy ever supplied (a passive model cannot
     // do that; a stable explicit run overshoots by a bounded factor only near the step limit)
     const double mech = e.kinetic + e.internal;
-    const bool runaway = opt.check_energy && e.supplied > 1e-12 && mech > kRunawayFactor * e.supplied;
+    const bool runaway =
+        opt.check_energy && e.supplied > 1e-12 && mech > kRunawayFactor * e.supplied;
     if (!std::isfinite(e.kinetic) || !std::isfinite(e.work_internal) || bad_energy || runaway) {
       bool nonfinite = false;
       const std::string who = culprit(m, s, &nonfinite);
       if (nonfinite || !std::isfinite(e.kinetic)) {
-        r.failure = fmt::format("unstable: the state became non-finite at t = {:.6g} s (step {}) in {}; hint: {}", s.time, s.steps,
-                                who.empty() ? "the model" : who, stepHint(m, s));
+        r.failure = fmt::format(
+            "unstable: the state became non-finite at t = {:.6g} s (step {}) in {}; hint: {}",
+            s.time, s.steps, who.empty() ? "the model" : who, stepHint(m, s));
       } else if (runaway) {
         r.failure = fmt::format(
-            "unstable: the kinetic + internal energy grew to {:.3g} times the energy supplied to the model at t = {:.6g} s (step {}); "
+            "unstable: the kinetic + internal energy grew to {:.3g} times the energy supplied to "
+            "the model at t = {:.6g} s (step {}); "
             "most kinetic energy: {}; hint: {}",
             mech / e.supplied, s.time, s.steps, who, stepHint(m, s));
       } else {
         r.failure = fmt::format(
-            "unstable: the energy balance error reached {:.3g}% of the energy scale at t = {:.6g} s (step {}), above the limit {:.3g}% "
+            "unstable: the energy balance error reached {:.3g}% of the energy scale at t = {:.6g} "
+            "s (step {}), above the limit {:.3g}% "
             "(simulation.energy_error_limit); most kinetic energy: {}; hint: {}",
             100 * rel, s.time, s.steps, 100 * limit, who, stepHint(m, s));
       }
@@ -202,10 +252,13 @@ RunResult run(const Model& m, State& s, const RunOptions& opt) {
     const bool sampled = sampleIfDue();
     frameIfDue();
     // solids: the element and contact steps change with the deformation (run/adaptive_step.hpp)
-    if (adaptSolidTimeStep(m, s, m.output_start + static_cast<double>(next_k) * interval, sampled) == StepChange::Collapsed) {
+    if (adaptSolidTimeStep(m, s, m.output_start + static_cast<double>(next_k) * interval,
+                           sampled) == StepChange::Collapsed) {
       r.failure = fmt::format(
-          "unstable: the stable step fell below {:.3g} x the initial step {:.4g} s at t = {:.6g} s (step {}): {} is collapsing; "
-          "hint: check the mesh and loads there (an element crushed flat or inverted), or a stiff penalty on a light body",
+          "unstable: the stable step fell below {:.3g} x the initial step {:.4g} s at t = {:.6g} s "
+          "(step {}): {} is collapsing; "
+          "hint: check the mesh and loads there (an element crushed flat or inverted), or a stiff "
+          "penalty on a light body",
           kMinStepRatio, m.dt.chosen, s.time, s.steps, solidStepController(m, s));
       break;
     }
@@ -225,7 +278,8 @@ RunResult run(const Model& m, State& s, const RunOptions& opt) {
   r.energy = s.energy;
   r.dt_reductions = s.solids.dt_reductions;
   r.final_relative_error = s.energy.scale > 0 ? std::abs(s.energy.error()) / s.energy.scale : 0.0;
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
+  r.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();
   return r;
 }
 

@@ -125,6 +125,14 @@ struct Hex8Output {
   double dt_crit;                     // s, element stable time step (without safety factor)
 };
 
+/// von Mises equivalent stress (Pa) of a Cauchy stress in Voigt order xx yy zz xy yz zx (Pa):
+/// sqrt(((s1-s2)^2 + (s2-s3)^2 + (s3-s1)^2) / 2 + 3 (txy^2 + tyz^2 + tzx^2)).
+inline double vonMisesStress(const double s[6]) {
+  const double dxy = s[0] - s[1], dyz = s[1] - s[2], dzx = s[2] - s[0];
+  return std::sqrt(0.5 * (dxy * dxy + dyz * dyz + dzx * dzx) +
+                   3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+}
+
 /// Doubles of history one element needs (material history x number of integration points).
 inline std::size_t hex8HistorySize(const Hex8Params& hp, const MaterialParams& mat) {
   const int ip = hp.formulation == Hex8Formulation::SelectiveReduced ? 8 : 1;

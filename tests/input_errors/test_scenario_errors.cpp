@@ -130,7 +130,7 @@ TEST(InputErrors, OutOfRangeSafetyFactor) {
 TEST(InputErrors, MotionCurveOfTheWrongQuantity) {
   expectError(kHead + "[[curve]]\nname = \"v\"\nquantity = \"velocity\"\npoints = [[0.0, 1.0], [1.0, 1.0]]\n"
                       "[[body]]\nname = \"b\"\nmass = 1.0\ninertia = [1.0, 1.0, 1.0]\n[[motion]]\ntarget = \"b\"\nx = { acceleration = \"v\" }\n",
-              {14, 5, {"motion 'b'", "x is prescribed as a acceleration but curve 'v' holds a velocity"}});
+              {14, 5, {"motion 'b'", "x is prescribed by acceleration but curve 'v' holds a velocity"}});
 }
 
 TEST(InputErrors, OverrideOfAnUnknownTable) {

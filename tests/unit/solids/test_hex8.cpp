@@ -560,3 +560,21 @@ TEST(Hex8Block, BlockLoopAssemblesAndFindsTheControllingElement) {
 
 }  // namespace
 }  // namespace necksim::solids
+
+namespace necksim::solids {
+namespace {
+
+TEST(VonMises, UniaxialPureShearAndHydrostaticClosedForms) {
+  const double uniaxial[6] = {7.0e5, 0, 0, 0, 0, 0};
+  EXPECT_DOUBLE_EQ(vonMisesStress(uniaxial), 7.0e5);  // = |sigma|
+  const double shear[6] = {0, 0, 0, 0, 2.0e3, 0};
+  EXPECT_NEAR(vonMisesStress(shear), std::sqrt(3.0) * 2.0e3, 1e-9);  // = sqrt(3) tau
+  const double hydro[6] = {-5.0e4, -5.0e4, -5.0e4, 0, 0, 0};
+  EXPECT_NEAR(vonMisesStress(hydro), 0.0, 1e-9);  // pressure alone: no deviatoric stress
+  // invariant under a rotation: pure shear txy = tau has principal stresses +tau, -tau
+  const double sxy[6] = {0, 0, 0, 3.0, 0, 0}, principal[6] = {3.0, -3.0, 0, 0, 0, 0};
+  EXPECT_NEAR(vonMisesStress(sxy), vonMisesStress(principal), 1e-12);
+}
+
+}  // namespace
+}  // namespace necksim::solids

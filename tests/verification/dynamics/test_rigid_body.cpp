@@ -77,7 +77,8 @@ angular_velocity_body = [1.0, 0.0, 4.0]
     unwrapped += wrapAngle(a - prev);
     prev = a;
   }
-  // Euler: dw1/dt = -Omega w2, dw2/dt = +Omega w1 with Omega = (I3-I1)/I1 w3: (w1, w2) turns at +Omega
+  // Euler: dw1/dt = -Omega w2, dw2/dt = +Omega w1 with Omega = (I3-I1)/I1 w3: (w1, w2) turns at
+  // +Omega
   EXPECT_NEAR_REL(unwrapped, rate * 2.0, 1e-6, 0.0);
 }
 
@@ -108,6 +109,41 @@ angular_velocity = [0.0, 0.0, 3.0]
   const Vec3 w_world = s.body_R[0] * s.body_w[0];
   EXPECT_NEAR((w_world - spin).norm(), 0.0, 1e-10);
   EXPECT_NEAR(s.energy.kinetic, 0.5 * 5e-3 * 9.0, 1e-12);
+}
+
+TEST(RigidBody, BodyFrameLoadActsInTheGivenBodyAxesNotThePrincipalAxes) {
+  // The same rotated full tensor; a constant 2 N force along the body's own x axis at the CG.
+  // The body does not turn, so it must accelerate along global x at F/m = 1 m/s^2.
+  const double c = std::cos(kPi / 6), sn = std::sin(kPi / 6);
+  Mat3 R;
+  R << c, -sn, 0, sn, c, 0, 0, 0, 1;
+  const Mat3 I = R * Vec3(2e-3, 4e-3, 5e-3).asDiagonal() * R.transpose();
+  const Model m =
+      test::modelFromToml(fmt::format(R"(
+format_version = 1
+[simulation]
+end_time = 1.0
+dt = 1e-4
+[[curve]]
+name = "one"
+points = [[0.0, 1.0], [10.0, 1.0]]
+[[body]]
+name = "box"
+mass = 2.0
+inertia = [{}, {}, {}, {}, {}, {}]
+[[load]]
+name = "push"
+target = "box"
+frame = "body"
+x = {{ curve = "one", scale = 2.0 }}
+)",
+                                      I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
+  ASSERT_GT((m.bodies.user_from_principal[0].toRotationMatrix() - Mat3::Identity()).norm(), 0.1);
+  State s = makeState(m);
+  initialize(m, s);
+  while (s.time < 1.0 - 1e-9) step(m, s);
+  EXPECT_NEAR((s.body_v[0] - Vec3(1.0, 0.0, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(s.body_w[0].norm(), 0.0, 1e-12);
 }
 
 TEST(RigidBody, InertiaViolatingTriangleInequalityIsRejected) {

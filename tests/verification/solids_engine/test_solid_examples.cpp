@@ -2,10 +2,12 @@
 // `necksim check` / `info --json` report the solids (elements, mass, mass scaling).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -34,6 +36,18 @@ Ran runExample(const std::string& name, const std::string& extra = "") {
   return r;
 }
 
+// The values of the DataArray `name` of a .vtu file (ASCII), in file order.
+std::vector<double> vtuArray(const std::string& xml, const std::string& name) {
+  const auto at = xml.find("Name=\"" + name + "\"");
+  EXPECT_NE(at, std::string::npos) << name;
+  if (at == std::string::npos) return {};
+  const auto begin = xml.find('>', at) + 1, end = xml.find("</DataArray>", begin);
+  std::istringstream in(xml.substr(begin, end - begin));
+  std::vector<double> v;
+  for (double x; in >> x;) v.push_back(x);
+  return v;
+}
+
 std::string output(const std::string& cmd) {
   const auto f = std::filesystem::temp_directory_path() / "necksim_solid_example_cmd.txt";
   EXPECT_EQ(std::system((cmd + " > '" + f.string() + "'").c_str()), 0) << cmd;
@@ -57,6 +71,47 @@ TEST(SolidExamples, CantileverRunsWithTipChannel) {
   EXPECT_NE(r.summary["dt_controlling"].get<std::string>().find("of solid 'beam'"),
             std::string::npos);
   EXPECT_LT(r.summary["energy"]["relative_error"].get<double>(), 1e-3);
+}
+
+TEST(SolidExamples, CantileverVtkSeriesCarriesHexahedraWithBeamTheoryStress) {
+  // The static deflection run (t = 1.2 s, beam at rest), frames every 0.1 s.
+  runExample("cantilever-hex", "--set output.animation_interval=0.1");
+  const auto dir =
+      std::filesystem::temp_directory_path() / "necksim_solid_example_cantilever-hex" / "vtk";
+  ASSERT_TRUE(std::filesystem::exists(dir / "necksim.pvd"));
+  std::filesystem::path last;  // the last frame of the series
+  for (const auto& f : std::filesystem::directory_iterator(dir))
+    if (f.path().extension() == ".vtu" && f.path() > last) last = f.path();
+  std::ifstream in(last);
+  ASSERT_TRUE(in.good());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string xml = ss.str();
+  const auto types = vtuArray(xml, "types"), vm = vtuArray(xml, "von_mises");
+  const auto pts = vtuArray(xml, "Points"), conn = vtuArray(xml, "connectivity");
+  const auto offs = vtuArray(xml, "offsets");
+  ASSERT_EQ(types.size(), vm.size());
+  ASSERT_EQ(types.size(), offs.size());
+  // Largest stress per column of 40 elements along the span (the outer fibre layer).
+  const double L = 1.0, P = 10.0, h = 0.1, I = h * h * h * h / 12.0, dx = L / 40.0;
+  std::vector<double> column(40, 0.0);
+  int hexes = 0;
+  for (size_t c = 0; c < types.size(); ++c) {
+    if (types[c] != 12) continue;
+    ++hexes;
+    double x = 0.0;  // centroid x of the hexahedron (deformed; the axial shift is < 1 mm)
+    for (size_t k = 0; k < 8; ++k)
+      x += pts[3 * static_cast<size_t>(conn[static_cast<size_t>(offs[c]) - 8 + k])] / 8.0;
+    const auto col = std::clamp(static_cast<int>(x / dx), 0, 39);
+    column[static_cast<size_t>(col)] = std::max(column[static_cast<size_t>(col)], vm[c]);
+  }
+  EXPECT_EQ(hexes, 640);
+  // Away from the clamp and the loaded face (Saint-Venant), the outer-layer centroid (3/8 h from
+  // the axis) carries the Euler-Bernoulli bending stress P (L - x) (3 h / 8) / I within 5 %.
+  for (int col = 8; col < 32; ++col) {
+    const double x = (col + 0.5) * dx, beam = P * (L - x) * (0.375 * h) / I;
+    EXPECT_NEAR(column[static_cast<size_t>(col)], beam, 0.05 * beam) << "x = " << x;
+  }
 }
 
 TEST(SolidExamples, BlockFrictionRunsWithVelocityChannel) {
