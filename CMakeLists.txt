@@ -15,6 +15,7 @@ find_package(tomlplusplus 3.3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
 
 # Warnings are errors for project code; third-party headers come in as SYSTEM.
 add_library(necksim_warnings INTERFACE)
@@ -39,7 +40,7 @@ target_compile_definitions(necksim_lib PUBLIC
   NECKSIM_VERSION="${PROJECT_VERSION}"
   NECKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(necksim_lib
-  PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus necksim_sanitizers
+  PUBLIC Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus Threads::Threads necksim_sanitizers
   PRIVATE necksim_warnings)
 # errno from libm is never read: let the compiler fuse sin/cos into sincos and inline sqrt
 target_compile_options(necksim_lib PUBLIC -fno-math-errno)

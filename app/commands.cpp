@@ -1,5 +1,5 @@
-#include <optional>
 #include "app/commands.hpp"
+#include <optional>
 
 #include <cmath>
 #include <filesystem>
@@ -11,12 +11,13 @@
 
 #include "io/atomic_file.hpp"
 #include "io/results_writer.hpp"
-#include "post/validation.hpp"
 #include "io/scenario_reader.hpp"
 #include "model/compile.hpp"
+#include "post/validation.hpp"
 #include "run/outputs.hpp"
 #include "run/runner.hpp"
 #include "run/segment_study.hpp"
+#include "run/sweep.hpp"
 
 namespace necksim::app {
 namespace {
@@ -29,8 +30,9 @@ Model load(const std::string& scenario, const std::vector<std::string>& override
 void printSummary(const Model& m) {
   const auto info = io::modelInfo(m);
   fmt::print("model '{}' ({})\n", m.title.empty() ? m.source_file : m.title, m.source_file);
-  fmt::print("  bodies {}, nodes {}, sites {}, springs {}, motions {}, loads {}, channels {}\n", m.bodies.size(), m.nodes.size(),
-             m.sites.size(), m.springs.size(), m.motions.size() + m.three_point.size(), m.loads.size(), m.channels.size());
+  fmt::print("  bodies {}, nodes {}, sites {}, springs {}, motions {}, loads {}, channels {}\n",
+             m.bodies.size(), m.nodes.size(), m.sites.size(), m.springs.size(),
+             m.motions.size() + m.three_point.size(), m.loads.size(), m.channels.size());
   fmt::print("  total mass {:.6g} kg\n", m.totalMass());
   if (!m.solids.empty()) {
     size_t hex = 0;
@@ -39,12 +41,15 @@ void printSummary(const Model& m) {
       hex += b.connectivity.size();
       mass += b.mass;
     }
-    fmt::print("  solids {} ({} hexahedra, {:.6g} kg), contacts {}; mass scaling added {:.6g} kg ({:.3g} % of the solids' mass)\n",
-               m.solids.blocks.size(), hex, mass, m.solids.contacts.size(), m.solids.added_mass,
-               mass > 0 ? 100.0 * m.solids.added_mass / mass : 0.0);
+    fmt::print(
+        "  solids {} ({} hexahedra, {:.6g} kg), contacts {}; mass scaling added {:.6g} kg ({:.3g} "
+        "% of the solids' mass)\n",
+        m.solids.blocks.size(), hex, mass, m.solids.contacts.size(), m.solids.added_mass,
+        mass > 0 ? 100.0 * m.solids.added_mass / mass : 0.0);
     for (const auto& b : m.solids.blocks)
       if (b.added_mass > 0)
-        fmt::print("    solid '{}': added {:.6g} kg to reach a step of {:.4g} s\n", b.name, b.added_mass, b.mass_scaling_dt);
+        fmt::print("    solid '{}': added {:.6g} kg to reach a step of {:.4g} s\n", b.name,
+                   b.added_mass, b.mass_scaling_dt);
   }
   if (std::isfinite(m.dt.stable))
     fmt::print("  stable time step {:.6g} s, controlled by {}\n", m.dt.stable, m.dt.controlling);
@@ -52,8 +57,8 @@ void printSummary(const Model& m) {
     fmt::print("  stable time step: not limited by any element\n");
   for (const auto& [dt, what] : m.dt.limiting) fmt::print("    {:.4g} s  {}\n", dt, what);
   fmt::print("  time step used {:.6g} s ({})\n", m.dt.chosen, m.dt.reason);
-  fmt::print("  simulated {:.6g} s to {:.6g} s, output every {:.6g} s from {:.6g} s\n", m.sim.start_time, m.sim.end_time,
-             m.sim.output_interval, m.output_start);
+  fmt::print("  simulated {:.6g} s to {:.6g} s, output every {:.6g} s from {:.6g} s\n",
+             m.sim.start_time, m.sim.end_time, m.sim.output_interval, m.output_start);
 }
 
 }  // namespace
@@ -77,27 +82,34 @@ int infoCommand(const CheckArgs& a, bool json) {
 
 int runSegmentStudyCommand(const RunArgs& a, const std::filesystem::path& out, bool terminal) {
   nlohmann::json summary;
-  const auto pts = study::runSegmentStudy(a.scenario, a.overrides, out, summary, terminal && !a.quiet);
+  const auto pts =
+      study::runSegmentStudy(a.scenario, a.overrides, out, summary, terminal && !a.quiet);
   int ok = 0, n = 0;
   for (const auto& row : summary["panjabi2001_at_1Nm"]) {
     ++n;
     ok += row["within_30_percent"].get<bool>() ? 1 : 0;
-    fmt::print("  {:6} {:+5.2f} N m: model {:+7.2f} deg, Panjabi {:+7.2f} deg (ratio {:.2f})\n", row["level"].get<std::string>(),
-               row["moment_Nm"].get<double>(), row["model_deg"].get<double>(), row["panjabi_deg"].get<double>(), row["ratio"].get<double>());
+    fmt::print("  {:6} {:+5.2f} N m: model {:+7.2f} deg, Panjabi {:+7.2f} deg (ratio {:.2f})\n",
+               row["level"].get<std::string>(), row["moment_Nm"].get<double>(),
+               row["model_deg"].get<double>(), row["panjabi_deg"].get<double>(),
+               row["ratio"].get<double>());
   }
   int in = 0, nc = 0;
   for (const auto& row : summary["nightingale2007_corridors"]) {
     ++nc;
     in += row["inside"].get<bool>() ? 1 : 0;
   }
-  fmt::print("Panjabi 2001 at +/-1 N m: {} of {} within 30%; Nightingale 2007 corridors: {} of {} points inside\n", ok, n, in, nc);
+  fmt::print(
+      "Panjabi 2001 at +/-1 N m: {} of {} within 30%; Nightingale 2007 corridors: {} of {} points "
+      "inside\n",
+      ok, n, in, nc);
   fmt::print("results in {}: segments.csv ({} points), summary.json\n", out.string(), pts.size());
   return 0;
 }
 
 int runCommand(const RunArgs& a, bool terminal) {
   const std::filesystem::path out =
-      a.out.empty() ? std::filesystem::path("out") / std::filesystem::path(a.scenario).stem() : std::filesystem::path(a.out);
+      a.out.empty() ? std::filesystem::path("out") / std::filesystem::path(a.scenario).stem()
+                    : std::filesystem::path(a.out);
   if (study::isSegmentStudy(a.scenario)) return runSegmentStudyCommand(a, out, terminal);
   const Model m = load(a.scenario, a.overrides);
   std::filesystem::create_directories(out);
@@ -107,7 +119,8 @@ int runCommand(const RunArgs& a, bool terminal) {
     opt.progress = [](double f, double t) {
       const int width = 40;
       const int n = static_cast<int>(std::round(f * width));
-      fmt::print(stderr, "\r  [{}{}] {:5.1f}%  t = {:.4f} s", std::string(static_cast<size_t>(n), '#'),
+      fmt::print(stderr, "\r  [{}{}] {:5.1f}%  t = {:.4f} s",
+                 std::string(static_cast<size_t>(n), '#'),
                  std::string(static_cast<size_t>(width - n), ' '), 100 * f, t);
       std::fflush(stderr);
     };
@@ -120,24 +133,30 @@ int runCommand(const RunArgs& a, bool terminal) {
     for (const auto& set : summary["ratings"]) {
       fmt::print("ISO/TS 18571 against {}:\n", set["corridors"].get<std::string>());
       for (const auto& row : set["channels"])
-        fmt::print("  {:20} overall {:.3f} (corridor {:.3f}, phase {:.3f}, magnitude {:.3f}, slope {:.3f}) {}\n",
-                   row["channel"].get<std::string>(), row["overall"].get<double>(), row["corridor_score"].get<double>(),
-                   row["phase"].get<double>(), row["magnitude"].get<double>(), row["slope"].get<double>(),
-                   row["grade"].get<std::string>());
-      if (!set["mean_overall"].is_null()) fmt::print("  mean overall {:.3f}\n", set["mean_overall"].get<double>());
+        fmt::print(
+            "  {:20} overall {:.3f} (corridor {:.3f}, phase {:.3f}, magnitude {:.3f}, slope "
+            "{:.3f}) {}\n",
+            row["channel"].get<std::string>(), row["overall"].get<double>(),
+            row["corridor_score"].get<double>(), row["phase"].get<double>(),
+            row["magnitude"].get<double>(), row["slope"].get<double>(),
+            row["grade"].get<std::string>());
+      if (!set["mean_overall"].is_null())
+        fmt::print("  mean overall {:.3f}\n", set["mean_overall"].get<double>());
     }
   if (!r.completed) {
     std::cerr << "necksim: " << r.failure << '\n';
     std::cerr << fmt::format("necksim: partial results (up to the failure) in {}\n", out.string());
     return 2;
   }
-  fmt::print("completed {} steps in {:.3g} s wall time; energy balance error {:.3g} (relative)\n", r.steps, r.wall_seconds,
-             r.energy.relativeError());
+  fmt::print("completed {} steps in {:.3g} s wall time; energy balance error {:.3g} (relative)\n",
+             r.steps, r.wall_seconds, r.energy.relativeError());
   std::string files;
-  for (const auto& f : summary["files"]) files += (files.empty() ? "" : ", ") + f.get<std::string>();
+  for (const auto& f : summary["files"])
+    files += (files.empty() ? "" : ", ") + f.get<std::string>();
   fmt::print("results in {}: {}\n", out.string(), files);
   if (summary.contains("output_errors"))
-    for (const auto& e : summary["output_errors"]) fmt::print(stderr, "necksim: warning: {}\n", e.get<std::string>());
+    for (const auto& e : summary["output_errors"])
+      fmt::print(stderr, "necksim: warning: {}\n", e.get<std::string>());
   return 0;
 }
 
@@ -166,31 +185,80 @@ struct Peak {
 Peak peakOf(const std::vector<double>& t, const std::vector<double>& v, bool absolute) {
   Peak p;
   for (size_t k = 0; k < v.size(); ++k)
-    if (k == 0 || (absolute ? std::abs(v[k]) > std::abs(p.value) : v[k] > p.value)) p = {v[k], t[k]};
+    if (k == 0 || (absolute ? std::abs(v[k]) > std::abs(p.value) : v[k] > p.value))
+      p = {v[k], t[k]};
   return p;
 }
 
 }  // namespace
 
+int sweepCommand(const StudyArgs& a, bool terminal) {
+  if (!a.vary.empty() && !a.design.empty())
+    throw InputError(SourceLoc{"<command line>", 1, 1},
+                     "study sweep: give --vary axes or a --design table, not both");
+  sweep::Options o;
+  o.scenario = a.run.scenario;
+  o.base_overrides = a.run.overrides;
+  if (!a.design.empty()) {
+    o.cases = sweep::readDesign(a.design);
+  } else {
+    std::vector<sweep::Axis> axes;
+    for (size_t i = 0; i < a.vary.size(); ++i)
+      axes.push_back(sweep::parseAxis(a.vary[i], static_cast<int>(i)));
+    o.cases = sweep::fullFactorial(axes);
+  }
+  o.out = a.run.out.empty() ? std::filesystem::path("out") /
+                                  (std::filesystem::path(a.run.scenario).stem().string() + "-sweep")
+                            : std::filesystem::path(a.run.out);
+  o.jobs = a.jobs;
+  o.case_outputs = sweep::parseCaseOutputs(a.case_outputs);
+  o.channels = a.channels;
+  if (terminal && !a.run.quiet)
+    o.progress = [](size_t done, size_t total, const std::string& label) {
+      fmt::print(stderr, "\r  {} of {} cases done (last: {})   ", done, total, label);
+      std::fflush(stderr);
+    };
+  const auto j = sweep::runSweep(o);
+  if (terminal && !a.run.quiet) fmt::print(stderr, "\n");
+  fmt::print("{} cases ({} completed) on {} threads in {:.3g} s ({:.0f} cases per hour)\n",
+             j["cases"].size(), j["completed"].get<int>(), j["jobs"].get<unsigned>(),
+             j["wall_seconds"].get<double>(), j["cases_per_hour"].get<double>());
+  for (const auto& r : j["cases"])
+    if (r["status"] != "completed")
+      fmt::print(stderr, "necksim: case {} {}: {}\n", r["label"].get<std::string>(),
+                 r["status"].get<std::string>(), r.value("message", std::string("")));
+  fmt::print("results in {}: sweep.csv, sweep.json{}\n", o.out.string(),
+             o.case_outputs == sweep::CaseOutputs::None ? "" : ", cases/<case>/");
+  return j["completed"].get<int>() == static_cast<int>(j["cases"].size()) ? 0 : 2;
+}
+
 int studyCommand(const StudyArgs& a, bool terminal) {
+  if (a.kind == "sweep") return sweepCommand(a, terminal);
   if (a.kind != "activation")
-    throw InputError(SourceLoc{"<command line>", 1, 1}, fmt::format("unknown study '{}', expected: activation", a.kind));
-  const std::filesystem::path out = a.run.out.empty()
-                                        ? std::filesystem::path("out") / (std::filesystem::path(a.run.scenario).stem().string() + "-activation-study")
-                                        : std::filesystem::path(a.run.out);
+    throw InputError(SourceLoc{"<command line>", 1, 1},
+                     fmt::format("unknown study '{}', expected: activation or sweep", a.kind));
+  const std::filesystem::path out =
+      a.run.out.empty()
+          ? std::filesystem::path("out") /
+                (std::filesystem::path(a.run.scenario).stem().string() + "-activation-study")
+          : std::filesystem::path(a.run.out);
   std::filesystem::create_directories(out);
   nlohmann::json study;
   study["scenario"] = a.run.scenario;
   study["study"] = "activation (the paper's parametric study: constant N_a during the impact)";
   study["cases"] = nlohmann::json::array();
-  nlohmann::json overlay = {{"name", "activation study (the paper's N_a levels)"},
-                            {"channel_names", {"head_ax", "head_az", "head_t1_angle", "head_t1_retraction"}},
-                            {"cases", nlohmann::json::array()}};
+  nlohmann::json overlay = {
+      {"name", "activation study (the paper's N_a levels)"},
+      {"channel_names", {"head_ax", "head_az", "head_t1_angle", "head_t1_retraction"}},
+      {"cases", nlohmann::json::array()}};
   std::optional<Model> ref_model;
   std::optional<RunResult> ref_run;
   nlohmann::json ref_summary;
-  std::string table = "case,head_ax_max_m_s2,head_ax_max_time_s,head_ax_min_m_s2,head_ax_min_time_s,head_az_max_m_s2,head_az_max_time_s,"
-                      "head_az_min_m_s2,head_az_min_time_s,head_t1_angle_peak_deg,head_t1_angle_peak_time_s,status\n";
+  std::string table =
+      "case,head_ax_max_m_s2,head_ax_max_time_s,head_ax_min_m_s2,head_ax_min_time_s,head_az_max_m_"
+      "s2,head_az_max_time_s,"
+      "head_az_min_m_s2,head_az_min_time_s,head_t1_angle_peak_deg,head_t1_angle_peak_time_s,"
+      "status\n";
   for (const auto& c : activationCases()) {
     std::vector<std::string> ov = a.run.overrides;
     ov.insert(ov.end(), c.overrides.begin(), c.overrides.end());
@@ -201,7 +269,9 @@ int studyCommand(const StudyArgs& a, bool terminal) {
     const auto ch = channelMap(m, r);
     auto need = [&](const std::string& n) -> const std::vector<double>& {
       auto it = ch.find(n);
-      if (it == ch.end()) throw RunError(fmt::format("the activation study needs channel '{}' (a [head_neck] model)", n));
+      if (it == ch.end())
+        throw RunError(
+            fmt::format("the activation study needs channel '{}' (a [head_neck] model)", n));
       return it->second;
     };
     const auto& ax = need("head_ax");
@@ -225,12 +295,18 @@ int studyCommand(const StudyArgs& a, bool terminal) {
       ref_run.emplace(r);
       ref_summary = summary;
     }
-    table += fmt::format("{},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.4f},{}\n", c.label, axmax.value, axmax.time,
-                         axmin.value, axmin.time, azmax.value, azmax.time, azmin.value, azmin.time, htp.value, htp.time,
-                         r.completed ? "completed" : "unstable");
-    study["cases"].push_back({{"label", c.label}, {"overrides", c.overrides}, {"folder", c.label}, {"status", summary["status"]},
-                              {"head_ax_max", {axmax.value, axmax.time}}, {"head_ax_min", {axmin.value, axmin.time}},
-                              {"head_az_max", {azmax.value, azmax.time}}, {"head_az_min", {azmin.value, azmin.time}},
+    table += fmt::format(
+        "{},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.4f},{}\n", c.label,
+        axmax.value, axmax.time, axmin.value, axmin.time, azmax.value, azmax.time, azmin.value,
+        azmin.time, htp.value, htp.time, r.completed ? "completed" : "unstable");
+    study["cases"].push_back({{"label", c.label},
+                              {"overrides", c.overrides},
+                              {"folder", c.label},
+                              {"status", summary["status"]},
+                              {"head_ax_max", {axmax.value, axmax.time}},
+                              {"head_ax_min", {axmin.value, axmin.time}},
+                              {"head_az_max", {azmax.value, azmax.time}},
+                              {"head_az_min", {azmin.value, azmin.time}},
                               {"head_t1_angle_peak", {htp.value, htp.time}}});
   }
   io::writeAtomically(out / "activation_study.csv", [&](std::ostream& os) { os << table; });
@@ -238,7 +314,8 @@ int studyCommand(const StudyArgs& a, bool terminal) {
   std::string files = "activation_study.csv, activation_study.json";
   if (ref_model) {
     try {
-      writeStudyReport(*ref_model, *ref_run, ref_summary, nlohmann::json::array({overlay}), out / "report.html");
+      writeStudyReport(*ref_model, *ref_run, ref_summary, nlohmann::json::array({overlay}),
+                       out / "report.html");
       files += ", report.html (overlays)";
     } catch (const std::exception& e) {
       fmt::print(stderr, "necksim: warning: study report.html: {}\n", e.what());
@@ -274,7 +351,8 @@ int rateCommand(const RateArgs& a) {
       try {
         cols[c++].push_back(std::stod(v));
       } catch (const std::exception&) {
-        throw InputError(SourceLoc{csv.string(), lineno, 1}, fmt::format("value '{}' of column '{}' is not a number", v, names[c - 1]));
+        throw InputError(SourceLoc{csv.string(), lineno, 1},
+                         fmt::format("value '{}' of column '{}' is not a number", v, names[c - 1]));
       }
     }
   }
@@ -286,12 +364,16 @@ int rateCommand(const RateArgs& a) {
     std::cout << j.dump(2) << '\n';
     return 0;
   }
-  fmt::print("{:20} {:>8} {:>8} {:>8} {:>8} {:>8}  grade\n", "channel", "corridor", "phase", "magn.", "slope", "overall");
+  fmt::print("{:20} {:>8} {:>8} {:>8} {:>8} {:>8}  grade\n", "channel", "corridor", "phase",
+             "magn.", "slope", "overall");
   for (const auto& row : j["channels"])
-    fmt::print("{:20} {:8.3f} {:8.3f} {:8.3f} {:8.3f} {:8.3f}  {}\n", row["channel"].get<std::string>(), row["corridor_score"].get<double>(),
-               row["phase"].get<double>(), row["magnitude"].get<double>(), row["slope"].get<double>(), row["overall"].get<double>(),
+    fmt::print("{:20} {:8.3f} {:8.3f} {:8.3f} {:8.3f} {:8.3f}  {}\n",
+               row["channel"].get<std::string>(), row["corridor_score"].get<double>(),
+               row["phase"].get<double>(), row["magnitude"].get<double>(),
+               row["slope"].get<double>(), row["overall"].get<double>(),
                row["grade"].get<std::string>());
-  if (!j["mean_overall"].is_null()) fmt::print("mean overall {:.3f}\n", j["mean_overall"].get<double>());
+  if (!j["mean_overall"].is_null())
+    fmt::print("mean overall {:.3f}\n", j["mean_overall"].get<double>());
   return 0;
 }
 

@@ -20,8 +20,14 @@ struct CheckArgs {
 int runCommand(const RunArgs& a, bool terminal);
 
 struct StudyArgs {
-  std::string kind;  // "activation"
+  std::string kind;  // "activation" | "sweep"
   RunArgs run;
+  // sweep only
+  std::vector<std::string> vary;  // KEY=V1,V2,... (full factorial)
+  std::string design;             // CSV design table (instead of --vary)
+  unsigned jobs = 0;              // 0: one per hardware thread
+  std::string case_outputs = "summary";
+  std::vector<std::string> channels;  // peaks in the table; empty: all
 };
 int studyCommand(const StudyArgs& a, bool terminal);
 
