@@ -170,13 +170,32 @@ struct StudyCase {
 
 // The paper's parametric study (section "Simulation Model"): constant N_a = 0.005, 0.1, 0.5, 1.0;
 // flexors and extensors at 0.5 with the rest at 0.1; and the cadaver for reference.
-std::vector<StudyCase> activationCases() {
-  return {{"cadaver", {"head_neck.activation=\"cadaver\""}},
-          {"Na_0.005", {"head_neck.activation=\"study_0.005\""}},
-          {"Na_0.1", {"head_neck.activation=\"study_0.1\""}},
-          {"Na_0.5", {"head_neck.activation=\"study_0.5\""}},
-          {"Na_1.0", {"head_neck.activation=\"study_1.0\""}},
-          {"flexors_extensors_0.5", {"head_neck.activation=\"study_flexors_extensors\""}}};
+//
+// "balanced" (default): a living subject holds the head still before the impact, so every case
+// but the cadaver starts in equilibrium: the preset levels are moved by the least amount that
+// balances gravity and the muscles' own net moments at C2-C3 ... C7-T1
+// (head_neck.postural_activation = "balance"), the upper cervical remainder is held by postural
+// tone, and while the neck settles the head hold (a motion named "head_hold", if the scenario has
+// one) lets the head move vertically so the co-contraction's compression is already carried by the
+// neck at t = 0. Without that, the uniform levels release tens of N m of net extension moment and
+// hundreds of N of compression at t = 0 (head_az of 40 g within 1 ms at N_a = 1). "uniform" runs
+// the paper's literal constant levels, with that release.
+std::vector<StudyCase> activationCases(const std::string& mode, bool has_head_hold) {
+  std::vector<StudyCase> cases = {
+      {"cadaver", {"head_neck.activation=\"cadaver\""}},
+      {"Na_0.005", {"head_neck.activation=\"study_0.005\""}},
+      {"Na_0.1", {"head_neck.activation=\"study_0.1\""}},
+      {"Na_0.5", {"head_neck.activation=\"study_0.5\""}},
+      {"Na_1.0", {"head_neck.activation=\"study_1.0\""}},
+      {"flexors_extensors_0.5", {"head_neck.activation=\"study_flexors_extensors\""}}};
+  if (mode == "balanced")
+    for (auto& c : cases) {
+      if (c.label == "cadaver") continue;
+      c.overrides.emplace_back("head_neck.postural_activation=\"balance\"");
+      c.overrides.emplace_back("head_neck.postural_tone=true");
+      if (has_head_hold) c.overrides.emplace_back("motion.head_hold.z=\"free\"");
+    }
+  return cases;
 }
 
 struct Peak {
@@ -237,6 +256,12 @@ int studyCommand(const StudyArgs& a, bool terminal) {
   if (a.kind != "activation")
     throw InputError(SourceLoc{"<command line>", 1, 1},
                      fmt::format("unknown study '{}', expected: activation or sweep", a.kind));
+  if (a.activation_mode != "balanced" && a.activation_mode != "uniform")
+    throwInputError(SourceLoc{"<command line>", 1, 1}, "option", "--activation-mode",
+                    "unknown value", fmt::format("'{}'", a.activation_mode), "balanced or uniform");
+  bool has_head_hold = false;
+  for (const auto& ms : io::readScenario(a.run.scenario, a.run.overrides).motions)
+    has_head_hold |= ms.name == "head_hold";
   const std::filesystem::path out =
       a.run.out.empty()
           ? std::filesystem::path("out") /
@@ -246,6 +271,7 @@ int studyCommand(const StudyArgs& a, bool terminal) {
   nlohmann::json study;
   study["scenario"] = a.run.scenario;
   study["study"] = "activation (the paper's parametric study: constant N_a during the impact)";
+  study["activation_mode"] = a.activation_mode;
   study["cases"] = nlohmann::json::array();
   nlohmann::json overlay = {
       {"name", "activation study (the paper's N_a levels)"},
@@ -258,8 +284,8 @@ int studyCommand(const StudyArgs& a, bool terminal) {
       "case,head_ax_max_m_s2,head_ax_max_time_s,head_ax_min_m_s2,head_ax_min_time_s,head_az_max_m_"
       "s2,head_az_max_time_s,"
       "head_az_min_m_s2,head_az_min_time_s,head_t1_angle_peak_deg,head_t1_angle_peak_time_s,"
-      "status\n";
-  for (const auto& c : activationCases()) {
+      "mean_activation,settle_max_speed_m_s,status\n";
+  for (const auto& c : activationCases(a.activation_mode, has_head_hold)) {
     std::vector<std::string> ov = a.run.overrides;
     ov.insert(ov.end(), c.overrides.begin(), c.overrides.end());
     const Model m = load(a.run.scenario, ov);
@@ -295,10 +321,15 @@ int studyCommand(const StudyArgs& a, bool terminal) {
       ref_run.emplace(r);
       ref_summary = summary;
     }
+    // F_max-weighted N_a at t = 0 (after balancing) and the fastest body when settling ends
+    const double mean_activation = io::modelInfo(m)["muscles"].value("activation_at_0", 0.0);
+    const double settle_speed = r.settling.evaluated ? r.settling.max_speed : 0.0;
     table += fmt::format(
-        "{},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.4f},{}\n", c.label,
-        axmax.value, axmax.time, axmin.value, axmin.time, azmax.value, azmax.time, azmin.value,
-        azmin.time, htp.value, htp.time, r.completed ? "completed" : "unstable");
+        "{},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.4f},{:.4g},{:.3g},{}"
+        "\n",
+        c.label, axmax.value, axmax.time, axmin.value, axmin.time, azmax.value, azmax.time,
+        azmin.value, azmin.time, htp.value, htp.time, mean_activation, settle_speed,
+        r.completed ? "completed" : "unstable");
     study["cases"].push_back({{"label", c.label},
                               {"overrides", c.overrides},
                               {"folder", c.label},
@@ -307,7 +338,9 @@ int studyCommand(const StudyArgs& a, bool terminal) {
                               {"head_ax_min", {axmin.value, axmin.time}},
                               {"head_az_max", {azmax.value, azmax.time}},
                               {"head_az_min", {azmin.value, azmin.time}},
-                              {"head_t1_angle_peak", {htp.value, htp.time}}});
+                              {"head_t1_angle_peak", {htp.value, htp.time}},
+                              {"mean_activation", mean_activation},
+                              {"settle_max_speed", settle_speed}});
   }
   io::writeAtomically(out / "activation_study.csv", [&](std::ostream& os) { os << table; });
   io::writeJson(out / "activation_study.json", study);

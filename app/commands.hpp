@@ -22,6 +22,7 @@ int runCommand(const RunArgs& a, bool terminal);
 struct StudyArgs {
   std::string kind;  // "activation" | "sweep"
   RunArgs run;
+  std::string activation_mode = "balanced";  // activation only: "balanced" | "uniform"
   // sweep only
   std::vector<std::string> vary;  // KEY=V1,V2,... (full factorial)
   std::string design;             // CSV design table (instead of --vary)

@@ -61,6 +61,9 @@ int main(int argc, char** argv) {
                    "Override a scenario value: KEY=VALUE (repeatable)")
       ->take_all();
   study->add_flag("--quiet", study_args.run.quiet, "No progress display");
+  study->add_option("--activation-mode", study_args.activation_mode,
+                    "activation: balanced (default: living cases start in equilibrium) | uniform "
+                    "(the paper's literal levels)");
   study->add_option("--vary", study_args.vary,
                     "sweep: KEY=V1,V2,... (repeatable; full factorial of all axes)");
   study->add_option("--design", study_args.design,

@@ -16,31 +16,36 @@
 namespace necksim::human {
 
 struct HeadNeckOptions {
-  std::filesystem::path data_dir;        // data/human/head_neck
-  SourceLoc loc;                         // the [head_neck] table
-  std::string discs = "lumped";          // "lumped" (6-DOF bushings) or "fe" (hexahedral discs)
+  std::filesystem::path data_dir;           // data/human/head_neck
+  SourceLoc loc;                            // the [head_neck] table
+  std::string discs = "lumped";             // "lumped" (6-DOF bushings) or "fe" (hexahedral discs)
   std::string joint_curves = "calibrated";  // rotational disc curves: calibrated | disc_only | none
   // muscles
   bool muscles = true;
-  std::string muscle_model = "spring_dashpot";  // the paper's revised model; "solid": its base model (passive solids)
-  std::string activation = "cadaver";    // a preset of forces/laws/hill.hpp
+  std::string muscle_model =
+      "spring_dashpot";  // the paper's revised model; "solid": its base model (passive solids)
+  std::string activation = "cadaver";  // a preset of forces/laws/hill.hpp
   std::optional<double> activation_level;
   std::map<std::string, double> group_activation;  // Table 1 group name -> N_a
-  bool postural = false;                 // add the smallest activations that hold the posture under gravity
-  bool postural_tone = false;            // and hold what they cannot by constant moment pairs at the joints
-  bool force_velocity = false;           // the paper's simulations: F_v == 1
-  double muscle_damping = 0.0;           // C_damp (N s/m); the paper's simulations: 0
+  bool postural = false;  // add the smallest activations that hold the posture under gravity
+  bool postural_balance =
+      false;  // ("balance") or change the preset levels up or down by the least amount
+  bool postural_tone = false;   // and hold what they cannot by constant moment pairs at the joints
+  bool force_velocity = false;  // the paper's simulations: F_v == 1
+  double muscle_damping = 0.0;  // C_damp (N s/m); the paper's simulations: 0
   bool passive_muscles = true;
   // posture and calibration
-  double head_extension_deg = 0.0;       // re-poses the head about C0-C1 before building
-  double ligament_scale = 1.0;           // multiplies every ligament force (calibration, documented)
-  std::string ligament_slack = "neutral_zone";  // "neutral_zone": loose over Panjabi 2001 zones; "none"
+  double head_extension_deg = 0.0;  // re-poses the head about C0-C1 before building
+  double ligament_scale = 1.0;      // multiplies every ligament force (calibration, documented)
+  std::string ligament_slack =
+      "neutral_zone";  // "neutral_zone": loose over Panjabi 2001 zones; "none"
   bool ligament_failure = true;
   std::string ligament_rate = "vivaplus";  // strain-rate factor of the VIVA+ curves, or "none"
   bool facets = true;
-  std::vector<std::string> levels;       // build only these motion segments (segment tests); empty: all
-  bool channels = true;                  // the standard output channels (README)
-  double joint_damping_ratio = 1.0;      // of critical for each joint's local mode (docs/model/mechanics.md)
+  std::vector<std::string> levels;  // build only these motion segments (segment tests); empty: all
+  bool channels = true;             // the standard output channels (README)
+  double joint_damping_ratio =
+      1.0;  // of critical for each joint's local mode (docs/model/mechanics.md)
 };
 
 /// Reads the [head_neck] table of a scenario.

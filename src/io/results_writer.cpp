@@ -1,5 +1,7 @@
 #include "io/results_writer.hpp"
 
+#include "forces/laws/activation.hpp"
+
 #include <cmath>
 #include <ostream>
 
@@ -17,7 +19,8 @@ void writeChannelsCsv(const std::filesystem::path& path, const Model& m, const R
     std::string line;
     for (size_t k = 0; k < r.time.size(); ++k) {
       line = fmt::format("{:.9g}", r.time[k]);
-      for (size_t c = 0; c < m.channels.size(); ++c) line += fmt::format(",{:.10g}", r.values[c][k]);
+      for (size_t c = 0; c < m.channels.size(); ++c)
+        line += fmt::format(",{:.10g}", r.values[c][k]);
       line += '\n';
       os << line;
     }
@@ -39,7 +42,8 @@ nlohmann::json makeSummary(const Model& m, const RunResult& r) {
   j["dt_controlling"] = m.dt.controlling;
   j["dt_reason"] = m.dt.reason;
   if (!m.solids.empty()) {
-    j["dt_reductions"] = r.dt_reductions;  // the step followed the solids' element/contact steps: dt_min < dt_mean
+    j["dt_reductions"] =
+        r.dt_reductions;  // the step followed the solids' element/contact steps: dt_min < dt_mean
     j["solids"] = solidsInfo(m);
   }
   j["wall_seconds"] = r.wall_seconds;
@@ -53,8 +57,10 @@ nlohmann::json makeSummary(const Model& m, const RunResult& r) {
                      {"max_angular_speed", r.settling.max_angular_speed},
                      {"fastest_rotating_body", r.settling.angular_body},
                      {"units", "end_time s, max_speed m/s, max_angular_speed rad/s"},
-                     {"definition", "at the end of the settling phase (simulation.settle_end): the largest CG speed and the largest "
-                                    "angular speed over the bodies not held by a prescribed motion"}};
+                     {"definition",
+                      "at the end of the settling phase (simulation.settle_end): the largest CG "
+                      "speed and the largest "
+                      "angular speed over the bodies not held by a prescribed motion"}};
   j["energy"] = {
       {"kinetic", r.energy.kinetic},
       {"kinetic_discrete", r.energy.kinetic_discrete},
@@ -70,10 +76,14 @@ nlohmann::json makeSummary(const Model& m, const RunResult& r) {
       {"final_relative_error", r.final_relative_error},
       {"units", "J"},
       {"definition",
-       "error = kinetic_discrete + internal + dissipated - external_work - initial_total, where kinetic_discrete is the kinetic "
-       "energy of the central-difference scheme (from the half-step velocities); relative_error = max over the run of "
-       "|error| (max_abs_error) / scale, scale = largest over the run of kinetic + internal, |external_work|, |work on elements|; "
-       "running_relative_error = max over the run of |error| / (scale up to that time), stricter while energies are still small"},
+       "error = kinetic_discrete + internal + dissipated - external_work - initial_total, where "
+       "kinetic_discrete is the kinetic "
+       "energy of the central-difference scheme (from the half-step velocities); relative_error = "
+       "max over the run of "
+       "|error| (max_abs_error) / scale, scale = largest over the run of kinetic + internal, "
+       "|external_work|, |work on elements|; "
+       "running_relative_error = max over the run of |error| / (scale up to that time), stricter "
+       "while energies are still small"},
   };
   json peaks = json::object();
   for (size_t c = 0; c < m.channels.size(); ++c) {
@@ -85,8 +95,9 @@ nlohmann::json makeSummary(const Model& m, const RunResult& r) {
       if (v[k] < v[imin]) imin = k;
     }
     const size_t ipk = std::abs(v[imax]) >= std::abs(v[imin]) ? imax : imin;
-    peaks[m.channels[c].name] = {{"unit", m.channels[c].unit}, {"peak", v[ipk]},     {"peak_time", r.time[ipk]},
-                                 {"max", v[imax]},              {"max_time", r.time[imax]}, {"min", v[imin]},
+    peaks[m.channels[c].name] = {{"unit", m.channels[c].unit}, {"peak", v[ipk]},
+                                 {"peak_time", r.time[ipk]},   {"max", v[imax]},
+                                 {"max_time", r.time[imax]},   {"min", v[imin]},
                                  {"min_time", r.time[imin]}};
   }
   j["peaks"] = peaks;
@@ -101,19 +112,25 @@ nlohmann::json solidsInfo(const Model& m) {
   using nlohmann::json;
   json blocks = json::array();
   for (const auto& b : m.solids.blocks)
-    blocks.push_back({{"name", b.name},
-                      {"elements", b.connectivity.size()},
-                      {"nodes", b.node_count},
-                      {"material", b.material_kind},
-                      {"mass", b.mass},
-                      {"added_mass", b.added_mass},
-                      {"mass_scaling_dt", b.mass_scaling_dt > 0 ? json(b.mass_scaling_dt) : json(nullptr)}});
+    blocks.push_back(
+        {{"name", b.name},
+         {"elements", b.connectivity.size()},
+         {"nodes", b.node_count},
+         {"material", b.material_kind},
+         {"mass", b.mass},
+         {"added_mass", b.added_mass},
+         {"mass_scaling_dt", b.mass_scaling_dt > 0 ? json(b.mass_scaling_dt) : json(nullptr)}});
   json contacts = json::array();
-  for (const auto& c : m.solids.contacts) contacts.push_back({{"name", c.name}, {"slave_nodes", c.slaves.size()}});
+  for (const auto& c : m.solids.contacts)
+    contacts.push_back({{"name", c.name}, {"slave_nodes", c.slaves.size()}});
   double mass = 0;
   for (const auto& b : m.solids.blocks) mass += b.mass;
-  return {{"blocks", blocks}, {"contacts", contacts}, {"mass", mass}, {"added_mass", m.solids.added_mass},
-          {"added_mass_fraction", mass > 0 ? m.solids.added_mass / mass : 0.0}, {"units", "kg"}};
+  return {{"blocks", blocks},
+          {"contacts", contacts},
+          {"mass", mass},
+          {"added_mass", m.solids.added_mass},
+          {"added_mass_fraction", mass > 0 ? m.solids.added_mass / mass : 0.0},
+          {"units", "kg"}};
 }
 
 nlohmann::json modelInfo(const Model& m) {
@@ -140,13 +157,28 @@ nlohmann::json modelInfo(const Model& m) {
   for (size_t i = 0; i < m.muscles.size(); ++i) {
     const std::string g = m.muscles.group[i].empty() ? "(no group)" : m.muscles.group[i];
     json& e = groups[g];
-    if (e.is_null()) e = {{"elements", 0}, {"fmax_total_N", json::object()}, {"role", m.muscles.role[i]}};
+    if (e.is_null())
+      e = {{"elements", 0}, {"fmax_total_N", json::object()}, {"role", m.muscles.role[i]}};
     e["elements"] = e["elements"].get<int>() + 1;
     const std::string side = m.muscles.side[i].empty() ? "-" : m.muscles.side[i];
     double f = e["fmax_total_N"].contains(side) ? e["fmax_total_N"][side].get<double>() : 0.0;
     e["fmax_total_N"][side] = f + m.muscles.params[i].F_max;
+    // F_max-weighted activation N_a at t = 0 (summed here, divided below)
+    const double a0 =
+        forces::activation::activationAt(m.muscles.activation[i], 0.0) * m.muscles.params[i].F_max;
+    e["activation_at_0"] = e.value("activation_at_0", 0.0) + a0;
   }
-  j["muscles"] = {{"count", m.muscles.size()}, {"groups", groups}};
+  double a_sum = 0, f_sum = 0;
+  for (auto& [g, e] : groups.items()) {
+    double fg = 0;
+    for (const auto& [side, f] : e["fmax_total_N"].items()) fg += f.get<double>();
+    a_sum += e["activation_at_0"].get<double>();
+    f_sum += fg;
+    e["activation_at_0"] = fg > 0 ? e["activation_at_0"].get<double>() / fg : 0.0;
+  }
+  j["muscles"] = {{"count", m.muscles.size()},
+                  {"groups", groups},
+                  {"activation_at_0", f_sum > 0 ? a_sum / f_sum : 0.0}};
   json lig = json::object();
   for (size_t i = 0; i < m.ligaments.size(); ++i) {
     const std::string t = m.ligaments.type[i].empty() ? "(no type)" : m.ligaments.type[i];

@@ -22,7 +22,8 @@ void applyOverride(toml::table& root, const std::string& arg, int index, TomlCon
   const SourceLoc loc{fmt::format("--set #{} '{}'", index + 1, arg), 1, 1};
   const size_t eq = arg.find('=');
   if (eq == std::string::npos || eq == 0)
-    throwInputError(loc, "override", "", "is not of the form KEY=VALUE", fmt::format("'{}'", arg), "e.g. simulation.end_time=0.2");
+    throwInputError(loc, "override", "", "is not of the form KEY=VALUE", fmt::format("'{}'", arg),
+                    "e.g. simulation.end_time=0.2");
   const std::string key = arg.substr(0, eq), value = arg.substr(eq + 1);
   std::vector<std::string> seg;
   {
@@ -50,7 +51,9 @@ void applyOverride(toml::table& root, const std::string& arg, int index, TomlCon
       toml::array* a = n->as_array();
       const std::string& sel = seg[i + 1];
       toml::table* found = nullptr;
-      const bool numeric = !sel.empty() && std::all_of(sel.begin(), sel.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+      const bool numeric = !sel.empty() && std::all_of(sel.begin(), sel.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+      });
       if (numeric) {
         const size_t k = std::stoul(sel);
         if (k < a->size() && (*a)[k].is_table()) found = (*a)[k].as_table();
@@ -62,7 +65,8 @@ void applyOverride(toml::table& root, const std::string& arg, int index, TomlCon
           }
       }
       if (!found)
-        throwInputError(loc, "override", key, fmt::format("'{}' has no entry named or numbered '{}'", walked, sel), {},
+        throwInputError(loc, "override", key,
+                        fmt::format("'{}' has no entry named or numbered '{}'", walked, sel), {},
                         "the name or the 0-based index of an entry");
       walked += "." + sel;
       ++i;
@@ -111,7 +115,8 @@ Quat readOrientation(TableReader& r, std::string_view key) {
   }
   if (o.has("quaternion")) {
     auto v = o.numbers("quaternion");
-    if (v.size() != 4) o.fail("quaternion", "must have 4 numbers", fmt::format("{}", v.size()), "[w, x, y, z]");
+    if (v.size() != 4)
+      o.fail("quaternion", "must have 4 numbers", fmt::format("{}", v.size()), "[w, x, y, z]");
     Quat qq(v[0], v[1], v[2], v[3]);
     if (qq.norm() < 1e-12) o.fail("quaternion", "must not be zero");
     q = qq.normalized();
@@ -129,7 +134,8 @@ Quat readOrientation(TableReader& r, std::string_view key) {
   o.finish();
   if (forms != 1)
     throwInputError(o.loc(), r.kind(), r.name(), "orientation must be given in exactly one form",
-                    fmt::format("{} forms", forms), "{axis, angle_deg}, {quaternion} or {cardan_xyz_deg}");
+                    fmt::format("{} forms", forms),
+                    "{axis, angle_deg}, {quaternion} or {cardan_xyz_deg}");
   return q;
 }
 
@@ -137,7 +143,9 @@ namespace {
 
 Mat3 readInertia(TableReader& r) {
   const toml::node* n = r.node("inertia");
-  if (!n) throwInputError(r.loc(), r.kind(), r.name(), "missing required key 'inertia'", {}, "[Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] in kg m^2");
+  if (!n)
+    throwInputError(r.loc(), r.kind(), r.name(), "missing required key 'inertia'", {},
+                    "[Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] in kg m^2");
   const toml::array* a = n->as_array();
   if (!a) r.fail("inertia", "must be an array", tomlValueStr(*n));
   Mat3 I = Mat3::Zero();
@@ -159,7 +167,8 @@ Mat3 readInertia(TableReader& r) {
   } else if (v.size() == 6) {
     I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
   } else {
-    r.fail("inertia", "must have 3 or 6 numbers (or be a 3x3 matrix)", fmt::format("{} numbers", v.size()),
+    r.fail("inertia", "must have 3 or 6 numbers (or be a 3x3 matrix)",
+           fmt::format("{} numbers", v.size()),
            "[Ixx, Iyy, Izz] or [Ixx, Iyy, Izz, Ixy, Ixz, Iyz] (tensor components, kg m^2)");
   }
   return I;
@@ -172,15 +181,21 @@ DofMotion readDof(TableReader& r, std::string_view key) {
   d.loc = r.ctx().locOf(*n);
   if (n->is_string()) {
     const std::string v = n->as_string()->get();
-    if (v == "fixed") d.kind = MotionKind::Fixed;
-    else if (v == "free") d.kind = MotionKind::None;
-    else r.fail(key, "has an unknown value", fmt::format("\"{}\"", v), "\"fixed\", \"free\" or { acceleration|velocity|displacement = \"curve\" }");
+    if (v == "fixed")
+      d.kind = MotionKind::Fixed;
+    else if (v == "free") {
+      d.kind = MotionKind::None;
+      d.explicit_free = true;
+    } else
+      r.fail(key, "has an unknown value", fmt::format("\"{}\"", v),
+             "\"fixed\", \"free\" or { acceleration|velocity|displacement = \"curve\" }");
     return d;
   }
   if (!n->is_table()) r.fail(key, "must be \"fixed\", \"free\" or a table", tomlValueStr(*n));
   TableReader t(*n->as_table(), r.ctx(), r.kind(), r.name());
   int forms = 0;
-  for (auto [name, kind] : {std::pair{"acceleration", MotionKind::Acceleration}, std::pair{"velocity", MotionKind::Velocity},
+  for (auto [name, kind] : {std::pair{"acceleration", MotionKind::Acceleration},
+                            std::pair{"velocity", MotionKind::Velocity},
                             std::pair{"displacement", MotionKind::Displacement}}) {
     if (auto c = t.optString(name)) {
       d.kind = kind;
@@ -191,8 +206,8 @@ DofMotion readDof(TableReader& r, std::string_view key) {
   d.scale = t.number("scale", 1.0, Range::any());
   t.finish();
   if (forms != 1)
-    throwInputError(d.loc, r.kind(), r.name(), fmt::format("'{}' must name exactly one curve", key), fmt::format("{} curves", forms),
-                    "one of acceleration, velocity, displacement");
+    throwInputError(d.loc, r.kind(), r.name(), fmt::format("'{}' must name exactly one curve", key),
+                    fmt::format("{} curves", forms), "one of acceleration, velocity, displacement");
   return d;
 }
 
@@ -200,7 +215,9 @@ MotionFrame readFrame(TableReader& r, std::string_view key, bool allow_initial) 
   std::vector<std::string> allowed = {"global", "body"};
   if (allow_initial) allowed.push_back("body_initial");
   const std::string f = r.choice(key, allowed, "global");
-  return f == "global" ? MotionFrame::Global : f == "body" ? MotionFrame::Body : MotionFrame::BodyInitial;
+  return f == "global" ? MotionFrame::Global
+         : f == "body" ? MotionFrame::Body
+                       : MotionFrame::BodyInitial;
 }
 
 // ---------------------------------------------------------------------------- sections ------
@@ -230,7 +247,9 @@ void readCurve(TableReader& r, Spec& spec) {
   r.setName(c.name);
   const std::string qname = r.string("quantity", "dimensionless");
   auto q = units::parseQuantity(qname);
-  if (!q) r.fail("quantity", "is not a known quantity", fmt::format("\"{}\"", qname), "e.g. acceleration, velocity, length, angle, force, moment, dimensionless");
+  if (!q)
+    r.fail("quantity", "is not a known quantity", fmt::format("\"{}\"", qname),
+           "e.g. acceleration, velocity, length, angle, force, moment, dimensionless");
   c.quantity = *q;
   double xf = 1.0, yf = 1.0;
   std::string err;
@@ -240,25 +259,32 @@ void readCurve(TableReader& r, Spec& spec) {
     if (!tf || !vf) r.fail("units", err);
     xf = *tf;
     yf = *vf;
-    if (r.has("time_unit") || r.has("value_unit")) r.fail("units", "cannot be combined with time_unit/value_unit");
+    if (r.has("time_unit") || r.has("value_unit"))
+      r.fail("units", "cannot be combined with time_unit/value_unit");
   }
   if (auto tu = r.optString("time_unit")) {
     auto f = units::parseUnit(*tu, &err);
-    if (!f || !units::unitMatchesQuantity(*tu, units::Quantity::Time)) r.fail("time_unit", err.empty() ? "is not a unit of time" : err, *tu, "e.g. s, ms");
+    if (!f || !units::unitMatchesQuantity(*tu, units::Quantity::Time))
+      r.fail("time_unit", err.empty() ? "is not a unit of time" : err, *tu, "e.g. s, ms");
     xf = *f;
   }
   if (auto vu = r.optString("value_unit")) {
     auto f = units::parseUnit(*vu, &err);
     if (!f) r.fail("value_unit", err);
-    if (c.quantity != units::Quantity::Dimensionless && !units::unitMatchesQuantity(*vu, c.quantity))
-      r.fail("value_unit", fmt::format("is not a unit of {}", units::quantityName(c.quantity)), *vu);
+    if (c.quantity != units::Quantity::Dimensionless &&
+        !units::unitMatchesQuantity(*vu, c.quantity))
+      r.fail("value_unit", fmt::format("is not a unit of {}", units::quantityName(c.quantity)),
+             *vu);
     yf = *f;
   }
-  const double sx = r.number("time_scale", 1.0, Range::any()), ox = r.number("time_offset", 0.0, Range::any());
-  const double sy = r.number("scale", 1.0, Range::any()), oy = r.number("offset", 0.0, Range::any());
+  const double sx = r.number("time_scale", 1.0, Range::any()),
+               ox = r.number("time_offset", 0.0, Range::any());
+  const double sy = r.number("scale", 1.0, Range::any()),
+               oy = r.number("offset", 0.0, Range::any());
   if (sx == 0.0) r.fail("time_scale", "must not be zero");
   const bool has_points = r.has("points"), has_file = r.has("file");
-  if (has_points == has_file) throwInputError(c.loc, "curve", c.name, "needs exactly one of 'points' or 'file'");
+  if (has_points == has_file)
+    throwInputError(c.loc, "curve", c.name, "needs exactly one of 'points' or 'file'");
   LoadCurve curve;
   if (has_points) {
     const toml::node* n = r.node("points");
@@ -298,7 +324,8 @@ void readCurve(TableReader& r, Spec& spec) {
     curve = readCurveFile(req);
   }
   r.finish();
-  c.curve = (sx != 1.0 || sy != 1.0 || ox != 0.0 || oy != 0.0) ? curve.transformed(sx, sy, ox, oy) : curve;
+  c.curve = (sx != 1.0 || sy != 1.0 || ox != 0.0 || oy != 0.0) ? curve.transformed(sx, sy, ox, oy)
+                                                               : curve;
   spec.curves.push_back(std::move(c));
 }
 
@@ -344,7 +371,8 @@ void readSite(TableReader& r, Spec& spec) {
   const auto local = r.optVec3("position");
   const auto global = r.optVec3("global_position");
   if (local.has_value() == global.has_value())
-    throwInputError(s.loc, "site", s.name, "needs exactly one of 'position' (body frame) or 'global_position'");
+    throwInputError(s.loc, "site", s.name,
+                    "needs exactly one of 'position' (body frame) or 'global_position'");
   r.finish();
   if (local) {
     s.position = *local;
@@ -356,7 +384,10 @@ void readSite(TableReader& r, Spec& spec) {
       const BodySpec* body = nullptr;
       for (const auto& b : spec.bodies)
         if (b.name == s.body) body = &b;
-      if (!body) throwInputError(s.loc, "site", s.name, fmt::format("body '{}' is unknown (define bodies before their sites)", s.body));
+      if (!body)
+        throwInputError(
+            s.loc, "site", s.name,
+            fmt::format("body '{}' is unknown (define bodies before their sites)", s.body));
       s.position = body->orientation.conjugate() * (*global - body->position);
     }
   }
@@ -408,13 +439,16 @@ std::vector<PointRef> readPath(TableReader& r) {
 ActivationSpec readActivation(TableReader& r) {
   ActivationSpec a;
   const toml::node* n = r.node("activation");
-  if (!n) throwInputError(r.loc(), r.kind(), r.name(), "missing required key 'activation'", {},
-                          "a level in [0, 1], { preset = ... }, { curve = ... } or { A_init, E_init, T_ref, T_nc, T_a }");
+  if (!n)
+    throwInputError(r.loc(), r.kind(), r.name(), "missing required key 'activation'", {},
+                    "a level in [0, 1], { preset = ... }, { curve = ... } or { A_init, E_init, "
+                    "T_ref, T_nc, T_a }");
   a.loc = r.ctx().locOf(*n);
   if (n->is_integer() || n->is_floating_point()) {
     a.kind = ActivationSpec::Kind::Constant;
     a.level = *n->value<double>();
-    if (!(a.level >= 0 && a.level <= 1)) r.fail("activation", "is out of range", fmt::format("{}", a.level), "[0, 1]");
+    if (!(a.level >= 0 && a.level <= 1))
+      r.fail("activation", "is out of range", fmt::format("{}", a.level), "[0, 1]");
     return a;
   }
   if (!n->is_table()) r.fail("activation", "must be a number or a table", tomlValueStr(*n));
@@ -423,11 +457,13 @@ ActivationSpec readActivation(TableReader& r) {
     const auto& pr = forces::hill::activationPreset(*preset, t.locOf("preset"));
     const auto lvl = t.optNumber("level", Range::closed(0.0, 1.0));
     const auto& use = lvl ? forces::hill::withLevel(pr, *lvl, t.locOf("level")) : pr;
-    const std::string role = r.raw().get("role") && r.raw().get("role")->is_string() ? r.raw().get("role")->as_string()->get() : "other";
+    const std::string role = r.raw().get("role") && r.raw().get("role")->is_string()
+                                 ? r.raw().get("role")->as_string()->get()
+                                 : "other";
     a.kind = ActivationSpec::Kind::Constant;
-    a.level = forces::hill::levelFor(use, role == "flexor" ? forces::hill::MuscleRole::Flexor
-                                            : role == "extensor" ? forces::hill::MuscleRole::Extensor
-                                                                 : forces::hill::MuscleRole::Other);
+    a.level = forces::hill::levelFor(use, role == "flexor"     ? forces::hill::MuscleRole::Flexor
+                                          : role == "extensor" ? forces::hill::MuscleRole::Extensor
+                                                               : forces::hill::MuscleRole::Other);
   } else if (auto curve = t.optString("curve")) {
     t.optNumber("level");
     a.kind = ActivationSpec::Kind::Curve;
@@ -557,18 +593,22 @@ void readBushing(TableReader& r, Spec& spec) {
     if (!n) continue;
     BushingDofSpec& d = b.dof[k];
     d.loc = r.ctx().locOf(*n);
-    if (!n->is_table()) r.fail(keys[k], "must be a table", tomlValueStr(*n), "{ stiffness = ... } or { curve = \"...\" }, with damping, behaviour");
+    if (!n->is_table())
+      r.fail(keys[k], "must be a table", tomlValueStr(*n),
+             "{ stiffness = ... } or { curve = \"...\" }, with damping, behaviour");
     TableReader t(*n->as_table(), r.ctx(), "bushing", b.name);
     d.active = true;
     const auto k_lin = t.optNumber("stiffness", Range::nonNegative());
     const auto curve = t.optString("curve");
     if (k_lin.has_value() == curve.has_value())
-      throwInputError(d.loc, "bushing", b.name, fmt::format("'{}' needs exactly one of 'stiffness' or 'curve'", keys[k]));
+      throwInputError(d.loc, "bushing", b.name,
+                      fmt::format("'{}' needs exactly one of 'stiffness' or 'curve'", keys[k]));
     d.stiffness = k_lin.value_or(0.0);
     d.curve = curve.value_or("");
     d.scale = t.number("scale", 1.0, Range::positive());
     d.damping = t.number("damping", 0.0, Range::nonNegative());
-    const std::string beh = t.choice("behaviour", {"both", "compression_only", "tension_only"}, "both");
+    const std::string beh =
+        t.choice("behaviour", {"both", "compression_only", "tension_only"}, "both");
     d.sign_mode = beh == "both" ? 0 : beh == "compression_only" ? -1 : 1;
     t.finish();
   }
@@ -582,18 +622,24 @@ void readEllipsoidContact(TableReader& r, Spec& spec) {
   c.name = r.string("name");
   r.setName(c.name);
   const toml::table* et = r.table("ellipsoid");
-  if (!et) r.fail("ellipsoid", "is required", {}, "ellipsoid = { body = ..., centre = [x, y, z], semi_axes = [a, b, c] }");
+  if (!et)
+    r.fail("ellipsoid", "is required", {},
+           "ellipsoid = { body = ..., centre = [x, y, z], semi_axes = [a, b, c] }");
   {
     TableReader e(*et, r.ctx(), "ellipsoid contact", c.name);
     c.ellipsoid_body = e.string("body");
     c.centre = e.vec3("centre");
     c.semi_axes = e.vec3("semi_axes");
-    if (!(c.semi_axes.minCoeff() > 0)) e.fail("semi_axes", "must be positive", fmt::format("[{}, {}, {}]", c.semi_axes.x(), c.semi_axes.y(), c.semi_axes.z()));
+    if (!(c.semi_axes.minCoeff() > 0))
+      e.fail("semi_axes", "must be positive",
+             fmt::format("[{}, {}, {}]", c.semi_axes.x(), c.semi_axes.y(), c.semi_axes.z()));
     c.orientation = readOrientation(e, "orientation");
     e.finish();
   }
   const toml::table* pt = r.table("plane");
-  if (!pt) r.fail("plane", "is required", {}, "plane = { body = ..., point = [x, y, z], normal = [nx, ny, nz] }");
+  if (!pt)
+    r.fail("plane", "is required", {},
+           "plane = { body = ..., point = [x, y, z], normal = [nx, ny, nz] }");
   {
     TableReader p(*pt, r.ctx(), "ellipsoid contact", c.name);
     c.plane_body = p.string("body", "ground");
@@ -606,10 +652,13 @@ void readEllipsoidContact(TableReader& r, Spec& spec) {
       if (ut.norm() < 1e-9) p.fail("u", "must not be parallel to the normal");
       c.plane_u = ut.normalized();
       const auto ext = p.numbers("extent", 4);
-      if (ext.size() != 4) p.fail("extent", "must have four numbers", fmt::format("{} numbers", ext.size()), "[u_min, u_max, w_min, w_max] (m)");
+      if (ext.size() != 4)
+        p.fail("extent", "must have four numbers", fmt::format("{} numbers", ext.size()),
+               "[u_min, u_max, w_min, w_max] (m)");
       c.bounded = true;
       for (size_t k = 0; k < 4; ++k) c.extent[k] = ext[k];
-      if (!(c.extent[0] < c.extent[1] && c.extent[2] < c.extent[3])) p.fail("extent", "is empty", {}, "u_min < u_max and w_min < w_max");
+      if (!(c.extent[0] < c.extent[1] && c.extent[2] < c.extent[3]))
+        p.fail("extent", "is empty", {}, "u_min < u_max and w_min < w_max");
     } else if (p.has("extent")) {
       p.fail("extent", "needs the in-plane axis 'u'");
     }
@@ -618,7 +667,8 @@ void readEllipsoidContact(TableReader& r, Spec& spec) {
   const auto curve = r.optString("curve");
   const auto k = r.optNumber("stiffness", Range::positive());
   if (curve.has_value() == k.has_value())
-    throwInputError(c.loc, "ellipsoid contact", c.name, "needs exactly one of 'curve' (force vs penetration) or 'stiffness'");
+    throwInputError(c.loc, "ellipsoid contact", c.name,
+                    "needs exactly one of 'curve' (force vs penetration) or 'stiffness'");
   c.curve = curve.value_or("");
   c.stiffness = k.value_or(0.0);
   c.damping_ratio = r.number("damping", 0.0, Range::closed(0.0, 10.0));
@@ -658,7 +708,9 @@ void readThreePoint(TableReader& r, Spec& spec) {
   tp.name = r.string("name", tp.body);
   r.setName(tp.name);
   auto pts = r.tables("points");
-  if (pts.size() != 3) r.fail("points", "must list exactly three points", fmt::format("{}", pts.size()), "3 tables { site = ..., x = ..., z = ... }");
+  if (pts.size() != 3)
+    r.fail("points", "must list exactly three points", fmt::format("{}", pts.size()),
+           "3 tables { site = ..., x = ..., z = ... }");
   for (size_t p = 0; p < 3; ++p) {
     TableReader pr(*pts[p], r.ctx(), "three-point motion", tp.name);
     tp.sites[p] = pr.string("site");
@@ -686,7 +738,8 @@ void readLoad(TableReader& r, Spec& spec) {
     if (!n) continue;
     DofMotion& d = l.component[k];
     d.loc = r.ctx().locOf(*n);
-    if (!n->is_table()) r.fail(keys[k], "must be a table { curve = \"name\", scale = 1.0 }", tomlValueStr(*n));
+    if (!n->is_table())
+      r.fail(keys[k], "must be a table { curve = \"name\", scale = 1.0 }", tomlValueStr(*n));
     TableReader t(*n->as_table(), r.ctx(), "load", l.name);
     d.curve = t.string("curve");
     d.scale = t.number("scale", 1.0, Range::any());
@@ -750,7 +803,9 @@ void readChannel(TableReader& r, Spec& spec) {
       c.element = r.string("element");
       c.quantity = r.string("quantity");
       break;
-    case ChannelKind::Energy: c.quantity = r.string("quantity"); break;
+    case ChannelKind::Energy:
+      c.quantity = r.string("quantity");
+      break;
     case ChannelKind::Reaction:
       c.element = r.string("motion");
       c.quantity = r.choice("quantity", {"force", "moment"}, "force");
@@ -775,7 +830,9 @@ void readChannel(TableReader& r, Spec& spec) {
       break;
     case ChannelKind::Solid:
       c.element = r.string("solid");
-      if (r.has("element")) c.element_id = r.integer("element", 0, std::numeric_limits<long>::min(), std::numeric_limits<long>::max());
+      if (r.has("element"))
+        c.element_id = r.integer("element", 0, std::numeric_limits<long>::min(),
+                                 std::numeric_limits<long>::max());
       c.quantity = r.string("quantity");
       c.component = r.string("component", "");
       break;
@@ -784,7 +841,8 @@ void readChannel(TableReader& r, Spec& spec) {
       c.quantity = r.string("quantity");
       c.component = r.string("component", "magnitude");
       break;
-    case ChannelKind::Constant: break;
+    case ChannelKind::Constant:
+      break;
   }
   c.scale = r.number("scale", 1.0, Range::any());
   c.unit = r.string("unit", "");
@@ -793,28 +851,34 @@ void readChannel(TableReader& r, Spec& spec) {
 }
 
 Spec buildSpec(toml::table& root, TomlContext& ctx, const std::vector<std::string>& overrides) {
-  for (size_t i = 0; i < overrides.size(); ++i) applyOverride(root, overrides[i], static_cast<int>(i), ctx);
+  for (size_t i = 0; i < overrides.size(); ++i)
+    applyOverride(root, overrides[i], static_cast<int>(i), ctx);
   Spec spec;
   spec.source_file = ctx.file;
   TableReader r(root, ctx, "scenario", "");
   const toml::node* fv = root.get("format_version");
-  if (!fv) throwInputError(SourceLoc{ctx.file, 1, 1}, "scenario", "", "missing 'format_version'", {}, fmt::format("format_version = {}", kScenarioFormatVersion));
+  if (!fv)
+    throwInputError(SourceLoc{ctx.file, 1, 1}, "scenario", "", "missing 'format_version'", {},
+                    fmt::format("format_version = {}", kScenarioFormatVersion));
   const long ver = r.integer("format_version", 0, 0, 1000000);
   if (ver != kScenarioFormatVersion)
-    r.fail("format_version", "is not supported by this necksim", fmt::format("{}", ver), fmt::format("{}", kScenarioFormatVersion));
+    r.fail("format_version", "is not supported by this necksim", fmt::format("{}", ver),
+           fmt::format("{}", kScenarioFormatVersion));
   spec.title = r.string("title", "");
   if (const toml::table* sim = r.table("simulation")) {
     TableReader sr(*sim, ctx, "simulation");
     readSimulation(sr, spec);
   } else {
-    throwInputError(SourceLoc{ctx.file, 1, 1}, "scenario", "", "missing [simulation] table", {}, "[simulation] with end_time");
+    throwInputError(SourceLoc{ctx.file, 1, 1}, "scenario", "", "missing [simulation] table", {},
+                    "[simulation] with end_time");
   }
   if (const toml::table* out = r.table("output")) {
     TableReader orr(*out, ctx, "output");
     OutputSpec& o = spec.output;
     o.loc = orr.loc();
     const toml::node* cn = out->get("corridors");
-    for (const auto& c : orr.strings("corridors")) o.corridors.push_back(ctx.resolvePath(*cn, c).string());
+    for (const auto& c : orr.strings("corridors"))
+      o.corridors.push_back(ctx.resolvePath(*cn, c).string());
     o.report = orr.boolean("report", true);
     o.iso_mme = orr.boolean("iso_mme", true);
     o.opensim = orr.boolean("opensim", true);
@@ -897,8 +961,8 @@ Spec buildSpec(toml::table& root, TomlContext& ctx, const std::vector<std::strin
   return spec;
 }
 
-Spec parseAndBuild(const std::string& text, const std::string& name, const std::filesystem::path& base,
-                   const std::vector<std::string>& overrides) {
+Spec parseAndBuild(const std::string& text, const std::string& name,
+                   const std::filesystem::path& base, const std::vector<std::string>& overrides) {
   TomlContext ctx;
   ctx.file = name;
   ctx.base_dir = base;
@@ -907,15 +971,17 @@ Spec parseAndBuild(const std::string& text, const std::string& name, const std::
     root = toml::parse(text, name);
   } catch (const toml::parse_error& e) {
     const auto& src = e.source();
-    throw InputError(SourceLoc{name, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column)},
-                     fmt::format("TOML syntax: {}", e.description()));
+    throw InputError(
+        SourceLoc{name, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column)},
+        fmt::format("TOML syntax: {}", e.description()));
   }
   return buildSpec(root, ctx, overrides);
 }
 
 }  // namespace
 
-toml::table parseScenarioDocument(const std::string& path, const std::vector<std::string>& overrides, TomlContext& ctx) {
+toml::table parseScenarioDocument(const std::string& path,
+                                  const std::vector<std::string>& overrides, TomlContext& ctx) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throwInputError(SourceLoc{path, 0, 0}, "scenario", path, "cannot be opened for reading");
   std::stringstream ss;
@@ -927,10 +993,12 @@ toml::table parseScenarioDocument(const std::string& path, const std::vector<std
     root = toml::parse(ss.str(), path);
   } catch (const toml::parse_error& e) {
     const auto& src = e.source();
-    throw InputError(SourceLoc{path, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column)},
-                     fmt::format("TOML syntax: {}", e.description()));
+    throw InputError(
+        SourceLoc{path, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column)},
+        fmt::format("TOML syntax: {}", e.description()));
   }
-  for (size_t i = 0; i < overrides.size(); ++i) applyOverride(root, overrides[i], static_cast<int>(i), ctx);
+  for (size_t i = 0; i < overrides.size(); ++i)
+    applyOverride(root, overrides[i], static_cast<int>(i), ctx);
   return root;
 }
 
@@ -943,7 +1011,8 @@ Spec readScenario(const std::string& path, const std::vector<std::string>& overr
   return parseAndBuild(ss.str(), path, base, overrides);
 }
 
-Spec readScenarioString(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+Spec readScenarioString(const std::string& text, const std::string& name,
+                        const std::vector<std::string>& overrides) {
   return parseAndBuild(text, name, std::filesystem::current_path(), overrides);
 }
 

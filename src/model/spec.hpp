@@ -32,13 +32,13 @@ struct CurveSpec : SpecEntity {
 };
 
 struct BodySpec : SpecEntity {
-  double mass = 0;                            // kg
-  Mat3 inertia = Mat3::Zero();                // kg m^2, about the CG, in body axes
-  Vec3 position = Vec3::Zero();               // m, CG in the global frame
-  Quat orientation = Quat::Identity();        // body axes -> global
-  Vec3 velocity = Vec3::Zero();               // m/s, global
-  Vec3 angular_velocity = Vec3::Zero();       // rad/s, global frame
-  bool fixed = false;                         // welded to ground
+  double mass = 0;                       // kg
+  Mat3 inertia = Mat3::Zero();           // kg m^2, about the CG, in body axes
+  Vec3 position = Vec3::Zero();          // m, CG in the global frame
+  Quat orientation = Quat::Identity();   // body axes -> global
+  Vec3 velocity = Vec3::Zero();          // m/s, global
+  Vec3 angular_velocity = Vec3::Zero();  // rad/s, global frame
+  bool fixed = false;                    // welded to ground
   // surface for pictures (VTK, report): an OBJ file whose vertices, after `mesh_transform`
   // (rotation, then translation), are global positions in the initial configuration (m)
   std::string mesh_file;
@@ -65,19 +65,19 @@ struct SiteSpec : SpecEntity {
 /// Linear spring-damper between two points: f = k (L - L0) + c dL/dt, tension positive.
 struct SpringSpec : SpecEntity {
   PointRef a, b;
-  double stiffness = 0;                 // N/m
-  double damping = 0;                   // N s/m
-  std::optional<double> rest_length;    // m; default: initial distance
-  bool tension_only = false;            // a cable: no force when shorter than L0
+  double stiffness = 0;               // N/m
+  double damping = 0;                 // N s/m
+  std::optional<double> rest_length;  // m; default: initial distance
+  bool tension_only = false;          // a cable: no force when shorter than L0
 };
 
 /// A muscle's activation N_a(t): constant, a curve of time, or the paper's eq 5 step.
 struct ActivationSpec {
   enum class Kind { Constant, Curve, Step } kind = Kind::Constant;
-  double level = 0.0;         // Constant
-  std::string curve;          // Curve: name of a [[curve]] of N_a [-] vs time [s]
+  double level = 0.0;  // Constant
+  std::string curve;   // Curve: name of a [[curve]] of N_a [-] vs time [s]
   double A_init = 0, E_init = 0, T_ref = 0, T_nc = 0, T_a = 0;  // Step (eq 5), times in s
-  bool as_printed = false;    // Step: eq 5 exactly as printed instead of the dynamics' solution
+  bool as_printed = false;  // Step: eq 5 exactly as printed instead of the dynamics' solution
   SourceLoc loc;
 };
 
@@ -91,9 +91,9 @@ struct MuscleSpec : SpecEntity {
   bool passive = false;
   double passive_strain_at_fmax = 0, passive_shape = 0;
   ActivationSpec activation;
-  std::string group;   // anatomical group (outputs, presets)
-  std::string side;    // "L", "R", "M" or empty
-  std::string role;    // "flexor", "extensor", "other"
+  std::string group;  // anatomical group (outputs, presets)
+  std::string side;   // "L", "R", "M" or empty
+  std::string role;   // "flexor", "extensor", "other"
 };
 
 /// The general nonlinear spring-dashpot of eq 8 between points (forces/laws/general_spring.hpp).
@@ -109,16 +109,16 @@ struct GeneralSpringSpec : SpecEntity {
 /// (forces/laws/ligament.hpp).
 struct LigamentSpec : SpecEntity {
   std::vector<PointRef> path;
-  std::string curve;  // force vs deflection
-  double scale = 1.0; // multiplies the force of the curve (e.g. for calibration, documented)
+  std::string curve;   // force vs deflection
+  double scale = 1.0;  // multiplies the force of the curve (e.g. for calibration, documented)
   std::optional<double> rest_length;
   double slack = 0.0, pre_deflection = 0.0;
-  std::string rate;            // "none", "multiplier", "viscous"
-  std::string rate_multiplier; // curve of the multiplier vs deflection rate
+  std::string rate;             // "none", "multiplier", "viscous"
+  std::string rate_multiplier;  // curve of the multiplier vs deflection rate
   double damping = 0.0;
   bool failure = false;
   double failure_deflection = 0.0, failure_softening = 0.0;
-  std::string type;   // anatomical type for outputs (ALL, PLL, ...)
+  std::string type;  // anatomical type for outputs (ALL, PLL, ...)
 };
 
 /// One degree of freedom of a 6-DOF bushing: linear stiffness or a curve, damping, and whether
@@ -141,30 +141,30 @@ struct BushingSpec : SpecEntity {
   Vec3 position = Vec3::Zero();
   Quat orientation = Quat::Identity();
   std::array<BushingDofSpec, 6> dof;  // x y z rx ry rz
-  std::optional<double> until;        // s: the bushing is removed from then on (a settling constraint)
+  std::optional<double> until;  // s: the bushing is removed from then on (a settling constraint)
 };
 
 /// Contact of an ellipsoid fixed to one body with a finite or infinite plane fixed to another body
 /// or the ground (the multibody contact of MADYMO-type occupant models): the penalty law of
 /// contact/penalty.hpp acts at the ellipsoid's deepest point. Geometry is global at t0 (m).
 struct EllipsoidContactSpec : SpecEntity {
-  std::string ellipsoid_body;            // the slave side
+  std::string ellipsoid_body;  // the slave side
   Vec3 centre = Vec3::Zero();
-  Quat orientation = Quat::Identity();   // ellipsoid axes -> global
-  Vec3 semi_axes = Vec3::Ones();         // m, along the ellipsoid axes
-  std::string plane_body = "ground";     // the master side
+  Quat orientation = Quat::Identity();  // ellipsoid axes -> global
+  Vec3 semi_axes = Vec3::Ones();        // m, along the ellipsoid axes
+  std::string plane_body = "ground";    // the master side
   Vec3 plane_point = Vec3::Zero();
-  Vec3 plane_normal = Vec3::UnitZ();     // unit, pointing to the side the ellipsoid stays on
-  bool bounded = false;                  // finite plane: the contact point must lie in the extent
-  Vec3 plane_u = Vec3::UnitX();          // in-plane axis of the extent (unit, normal to plane_normal)
-  std::array<double, 4> extent{};        // u_min u_max w_min w_max (m, from plane_point; w = normal x u)
-  std::string curve;                     // force [N] vs penetration [m]; empty: linear `stiffness`
-  double stiffness = 0.0;                // N/m
-  double damping_ratio = 0.0;            // of critical for the two bodies' reduced mass
-  std::string friction = "none";         // "none", "spring" (elastic-plastic), "tanh"
+  Vec3 plane_normal = Vec3::UnitZ();  // unit, pointing to the side the ellipsoid stays on
+  bool bounded = false;               // finite plane: the contact point must lie in the extent
+  Vec3 plane_u = Vec3::UnitX();       // in-plane axis of the extent (unit, normal to plane_normal)
+  std::array<double, 4> extent{};  // u_min u_max w_min w_max (m, from plane_point; w = normal x u)
+  std::string curve;               // force [N] vs penetration [m]; empty: linear `stiffness`
+  double stiffness = 0.0;          // N/m
+  double damping_ratio = 0.0;      // of critical for the two bodies' reduced mass
+  std::string friction = "none";   // "none", "spring" (elastic-plastic), "tanh"
   double mu_static = 0.0, mu_dynamic = 0.0, decay = 0.0;  // -, -, s/m
-  double tangential_stiffness = 0.0;     // N/m (spring law; 0: the normal tangent stiffness)
-  double tanh_velocity = 1e-3;           // m/s
+  double tangential_stiffness = 0.0;  // N/m (spring law; 0: the normal tangent stiffness)
+  double tanh_velocity = 1e-3;        // m/s
 };
 
 enum class MotionKind { None, Fixed, Displacement, Velocity, Acceleration };
@@ -175,12 +175,14 @@ struct DofMotion {
   std::string curve;   // curve name (unused for Fixed)
   double scale = 1.0;  // multiplies the curve
   SourceLoc loc;
+  bool explicit_free = false;  // written "free": stays free even with others = "fixed"
 };
 
 enum class MotionFrame { Global, BodyInitial, Body };
 
 /// Prescribed motion of a body or node: DOFs x y z (translation of the CG / node) and rx ry rz
-/// (rotation). Unspecified DOFs are free, or fixed when `others_fixed`. Rotations are all or
+/// (rotation). Unspecified DOFs are free, or fixed when `others_fixed` (a translation written
+/// "free" stays free). Rotations are all or
 /// nothing: if any rotational DOF is prescribed, the other two are held (zero rate).
 struct MotionSpec : SpecEntity {
   std::string target;
@@ -200,59 +202,68 @@ struct ThreePointMotionSpec : SpecEntity {
 
 /// External force or moment applied to a point or body, from curves per component.
 struct LoadSpec : SpecEntity {
-  std::string target;                  // site / body / node
-  bool moment = false;                 // a moment acts on the body of the target
+  std::string target;                       // site / body / node
+  bool moment = false;                      // a moment acts on the body of the target
   MotionFrame frame = MotionFrame::Global;  // Global or Body (moving axes)
-  std::array<DofMotion, 3> component;  // kind ignored; curve + scale per axis
-  std::string distribution = "mass";   // target a node set: "mass" (total split by nodal mass), "equal", "each"
+  std::array<DofMotion, 3> component;       // kind ignored; curve + scale per axis
+  std::string distribution =
+      "mass";  // target a node set: "mass" (total split by nodal mass), "equal", "each"
 };
 
 enum class ChannelKind {
-  Position, Displacement, Velocity, Acceleration,     // of a point
-  Angle, AngularVelocity, AngularAcceleration,        // of a body
-  RelativeAngle,                                      // body relative to another body
-  Element,                                            // an element's output
-  Energy,                                             // global energies
-  Reaction,                                           // of a prescribed motion
-  RelativeDisplacement,                               // displacement of a point minus that of another
-  SectionForce, SectionMoment,                        // resultant on a set of bodies from the rest
-  ElementSum,                                         // sum of one quantity over several elements
-  Solid,                                              // a hexahedral solid: element stress or block totals
-  Contact,                                            // a contact interface: force, penetration, energies
-  Constant                                            // internal: fixed value (tests)
+  Position,
+  Displacement,
+  Velocity,
+  Acceleration,  // of a point
+  Angle,
+  AngularVelocity,
+  AngularAcceleration,   // of a body
+  RelativeAngle,         // body relative to another body
+  Element,               // an element's output
+  Energy,                // global energies
+  Reaction,              // of a prescribed motion
+  RelativeDisplacement,  // displacement of a point minus that of another
+  SectionForce,
+  SectionMoment,  // resultant on a set of bodies from the rest
+  ElementSum,     // sum of one quantity over several elements
+  Solid,          // a hexahedral solid: element stress or block totals
+  Contact,        // a contact interface: force, penetration, energies
+  Constant        // internal: fixed value (tests)
 };
 
 struct ChannelSpec : SpecEntity {
   ChannelKind kind = ChannelKind::Position;
-  std::string point;        // kinematics of a point
-  std::string body;         // angles
-  std::string relative_to;  // RelativeAngle: reference body
-  std::string frame;        // "global" or a body name: axes the vector is expressed in
-  std::string component;    // x y z magnitude (vectors); x y z for angles (Cardan XYZ)
-  std::string element;      // Element; Solid / Contact: the solid or contact name
-  std::optional<long> element_id;  // Solid: element id (stress quantities)
+  std::string point;                  // kinematics of a point
+  std::string body;                   // angles
+  std::string relative_to;            // RelativeAngle: reference body
+  std::string frame;                  // "global" or a body name: axes the vector is expressed in
+  std::string component;              // x y z magnitude (vectors); x y z for angles (Cardan XYZ)
+  std::string element;                // Element; Solid / Contact: the solid or contact name
+  std::optional<long> element_id;     // Solid: element id (stress quantities)
   std::vector<std::string> elements;  // ElementSum
   std::vector<std::string> bodies;    // SectionForce / SectionMoment: the bodies cut free
-  std::string quantity;     // Element: force length rate energy ...; Energy: kinetic internal ...
+  std::string quantity;  // Element: force length rate energy ...; Energy: kinetic internal ...
   double scale = 1.0;
-  std::string unit;         // output unit; default SI (angles: deg)
-  double unit_factor = 1.0; // SI value * unit_factor = written value
+  std::string unit;          // output unit; default SI (angles: deg)
+  double unit_factor = 1.0;  // SI value * unit_factor = written value
 };
 
 struct SimulationSpec {
   SourceLoc loc;
-  double start_time = 0.0;        // s; negative for a settling phase before the event
-  double end_time = 0.0;          // s
-  std::optional<double> dt;       // s; default: stable step * safety
-  double dt_safety = 0.9;         // fraction of the stable step
-  double output_interval = 1e-3;  // s
+  double start_time = 0.0;             // s; negative for a settling phase before the event
+  double end_time = 0.0;               // s
+  std::optional<double> dt;            // s; default: stable step * safety
+  double dt_safety = 0.9;              // fraction of the stable step
+  double output_interval = 1e-3;       // s
   std::optional<double> output_start;  // s; default: 0 if start_time < 0 else start_time
-  Vec3 gravity = Vec3::Zero();    // m/s^2
-  double energy_error_limit = 0.05;  // stop when |energy error| / energy scale exceeds this
-  double settle_damping = 0.0;    // 1/s: mass-proportional damping applied before t = 0 (settling)
-  double damping = 0.0;           // 1/s: mass-proportional damping at all times (quasi-static tests)
-  bool settle_kinetic = false;    // kinetic damping before t = 0: velocities zeroed at each kinetic-energy peak
-  double settle_end = 0.0;        // s: settling (damping) ends here (<= 0; e.g. before a slope-sled release)
+  Vec3 gravity = Vec3::Zero();         // m/s^2
+  double energy_error_limit = 0.05;    // stop when |energy error| / energy scale exceeds this
+  double settle_damping = 0.0;  // 1/s: mass-proportional damping applied before t = 0 (settling)
+  double damping = 0.0;         // 1/s: mass-proportional damping at all times (quasi-static tests)
+  bool settle_kinetic =
+      false;  // kinetic damping before t = 0: velocities zeroed at each kinetic-energy peak
+  double settle_end =
+      0.0;  // s: settling (damping) ends here (<= 0; e.g. before a slope-sled release)
   SourceLoc dt_loc;
 };
 

@@ -17,7 +17,8 @@ struct Expect {
   std::vector<std::string> fragments;
 };
 
-void expectError(const std::string& toml, const Expect& e, const std::vector<std::string>& overrides = {}) {
+void expectError(const std::string& toml, const Expect& e,
+                 const std::vector<std::string>& overrides = {}) {
   try {
     test::modelFromToml(toml, overrides);
     FAIL() << "expected an InputError";
@@ -27,7 +28,8 @@ void expectError(const std::string& toml, const Expect& e, const std::vector<std
     if (e.col) {
       EXPECT_EQ(err.loc().col, e.col) << what;
     }
-    for (const auto& f : e.fragments) EXPECT_NE(what.find(f), std::string::npos) << "missing '" << f << "' in: " << what;
+    for (const auto& f : e.fragments)
+      EXPECT_NE(what.find(f), std::string::npos) << "missing '" << f << "' in: " << what;
     // the conventional prefix FILE:LINE:COL: error:
     EXPECT_EQ(what.rfind(err.loc().str() + ": error: ", 0), 0u) << what;
   }
@@ -64,21 +66,27 @@ TEST(InputErrors, InertiaNotPositiveDefinite) {
 }
 
 TEST(InputErrors, MissingReferenceSuggestsTheName) {
-  expectError(kHead + "[[body]]\nname = \"head\"\nmass = 1.0\ninertia = [1.0, 1.0, 1.0]\n[[spring]]\nname = \"k\"\na = \"ground\"\nb = \"haed\"\nstiffness = 10.0\n",
-              {11, 5, {"spring 'k'", "unknown point 'haed'", "did you mean 'head'"}});
+  expectError(
+      kHead +
+          "[[body]]\nname = \"head\"\nmass = 1.0\ninertia = [1.0, 1.0, 1.0]\n[[spring]]\nname = "
+          "\"k\"\na = \"ground\"\nb = \"haed\"\nstiffness = 10.0\n",
+      {11, 5, {"spring 'k'", "unknown point 'haed'", "did you mean 'head'"}});
 }
 
 TEST(InputErrors, CurveTimesNotIncreasing) {
-  expectError(kHead + "[[curve]]\nname = \"pulse\"\npoints = [[0.0, 0.0], [0.01, 1.0],\n  [0.005, 2.0]]\n",
-              {7, 3, {"curve 'pulse'", "point 3 does not increase", "0.005 after 0.01"}});
+  expectError(
+      kHead + "[[curve]]\nname = \"pulse\"\npoints = [[0.0, 0.0], [0.01, 1.0],\n  [0.005, 2.0]]\n",
+      {7, 3, {"curve 'pulse'", "point 3 does not increase", "0.005 after 0.01"}});
 }
 
 TEST(InputErrors, UnreadableCurveFile) {
-  expectError(kHead + "[[curve]]\nname = \"pulse\"\nfile = \"no/such/file.csv\"\n", {6, 8, {"curve 'pulse'", "does not exist", "file.csv"}});
+  expectError(kHead + "[[curve]]\nname = \"pulse\"\nfile = \"no/such/file.csv\"\n",
+              {6, 8, {"curve 'pulse'", "does not exist", "file.csv"}});
 }
 
 TEST(InputErrors, BadNumberInsideCurveCsvPointsIntoTheCsv) {
-  const std::string path = writeTemp("necksim_bad_curve.csv", "time,value\n0.0,0.0\n0.001,1.5\n0.002,abc\n");
+  const std::string path =
+      writeTemp("necksim_bad_curve.csv", "time,value\n0.0,0.0\n0.001,1.5\n0.002,abc\n");
   try {
     test::modelFromToml(kHead + fmt::format("[[curve]]\nname = \"c\"\nfile = \"{}\"\n", path));
     FAIL();
@@ -91,12 +99,15 @@ TEST(InputErrors, BadNumberInsideCurveCsvPointsIntoTheCsv) {
 }
 
 TEST(InputErrors, KeywordCurveNotIncreasingPointsIntoTheDeck) {
-  const std::string path = writeTemp("necksim_bad_curve.k",
-                                     "*KEYWORD\n*DEFINE_CURVE\n         7         0        1.        1.        0.        0.\n"
-                                     "                  0.                  0.\n                  2.                  1.\n"
-                                     "                  1.                  2.\n*END\n");
+  const std::string path = writeTemp(
+      "necksim_bad_curve.k",
+      "*KEYWORD\n*DEFINE_CURVE\n         7         0        1.        1.        0.        0.\n"
+      "                  0.                  0.\n                  2.                  1.\n"
+      "                  1.                  2.\n*END\n");
   try {
-    test::modelFromToml(kHead + fmt::format("[[curve]]\nname = \"c\"\nfile = \"{}\"\nunits = \"mm-ms-kg\"\nquantity = \"acceleration\"\n", path));
+    test::modelFromToml(kHead + fmt::format("[[curve]]\nname = \"c\"\nfile = \"{}\"\nunits = "
+                                            "\"mm-ms-kg\"\nquantity = \"acceleration\"\n",
+                                            path));
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.loc().file, path);
@@ -106,7 +117,8 @@ TEST(InputErrors, KeywordCurveNotIncreasingPointsIntoTheDeck) {
 }
 
 TEST(InputErrors, UnsupportedFormatVersion) {
-  expectError("format_version = 7\n[simulation]\nend_time = 1.0\n", {1, 18, {"format_version", "not supported", "7"}});
+  expectError("format_version = 7\n[simulation]\nend_time = 1.0\n",
+              {1, 18, {"format_version", "not supported", "7"}});
 }
 
 TEST(InputErrors, TomlSyntaxError) {
@@ -114,23 +126,41 @@ TEST(InputErrors, TomlSyntaxError) {
 }
 
 TEST(InputErrors, DuplicateName) {
-  expectError(kHead + "[[body]]\nname = \"b\"\nmass = 1.0\ninertia = [1.0, 1.0, 1.0]\n[[node]]\nname = \"b\"\nmass = 1.0\nposition = [0.0, 0.0, 0.0]\n",
+  expectError(kHead +
+                  "[[body]]\nname = \"b\"\nmass = 1.0\ninertia = [1.0, 1.0, 1.0]\n[[node]]\nname = "
+                  "\"b\"\nmass = 1.0\nposition = [0.0, 0.0, 0.0]\n",
               {8, 1, {"node 'b'", "already used", "a body defined at test.toml:4:1"}});
 }
 
 TEST(InputErrors, UnknownChannelComponent) {
-  expectError(kHead + "[[node]]\nname = \"n\"\nmass = 1.0\nposition = [0.0, 0.0, 0.0]\n[[channel]]\nname = \"c\"\nkind = \"velocity\"\npoint = \"n\"\ncomponent = \"w\"\n",
-              {8, 1, {"channel 'c'", "unknown component 'w'", "x, y, z or magnitude"}});
+  expectError(
+      kHead +
+          "[[node]]\nname = \"n\"\nmass = 1.0\nposition = [0.0, 0.0, 0.0]\n[[channel]]\nname = "
+          "\"c\"\nkind = \"velocity\"\npoint = \"n\"\ncomponent = \"w\"\n",
+      {8, 1, {"channel 'c'", "unknown component 'w'", "x, y, z or magnitude"}});
 }
 
 TEST(InputErrors, OutOfRangeSafetyFactor) {
-  expectError("format_version = 1\n[simulation]\nend_time = 1.0\ndt_safety = 1.5\n", {4, 13, {"simulation", "dt_safety", "(0, 1]"}});
+  expectError("format_version = 1\n[simulation]\nend_time = 1.0\ndt_safety = 1.5\n",
+              {4, 13, {"simulation", "dt_safety", "(0, 1]"}});
 }
 
 TEST(InputErrors, MotionCurveOfTheWrongQuantity) {
-  expectError(kHead + "[[curve]]\nname = \"v\"\nquantity = \"velocity\"\npoints = [[0.0, 1.0], [1.0, 1.0]]\n"
-                      "[[body]]\nname = \"b\"\nmass = 1.0\ninertia = [1.0, 1.0, 1.0]\n[[motion]]\ntarget = \"b\"\nx = { acceleration = \"v\" }\n",
-              {14, 5, {"motion 'b'", "x is prescribed by acceleration but curve 'v' holds a velocity"}});
+  expectError(
+      kHead +
+          "[[curve]]\nname = \"v\"\nquantity = \"velocity\"\npoints = [[0.0, 1.0], [1.0, 1.0]]\n"
+          "[[body]]\nname = \"b\"\nmass = 1.0\ninertia = [1.0, 1.0, 1.0]\n[[motion]]\ntarget = "
+          "\"b\"\nx = { acceleration = \"v\" }\n",
+      {14, 5, {"motion 'b'", "x is prescribed by acceleration but curve 'v' holds a velocity"}});
+}
+
+TEST(InputErrors, FreeRotationWhileTheRotationIsPrescribed) {
+  // rotations are all or nothing: ry = "fixed" holds rx too, so rx = "free" contradicts it
+  expectError(kHead +
+                  "[[body]]\nname = \"b\"\nmass = 1.0\ninertia = [1.0, 1.0, "
+                  "1.0]\n[[motion]]\ntarget = \"b\"\n"
+                  "rx = \"free\"\nry = \"fixed\"\n",
+              {10, 6, {"motion 'b'", "rx is \"free\" but the rotation is prescribed"}});
 }
 
 TEST(InputErrors, OverrideOfAnUnknownTable) {
@@ -154,10 +184,12 @@ TEST(InputErrors, OverrideValueIsValidatedWithItsOrigin) {
 }
 
 TEST(InputErrors, ThreeCollinearPointsCannotDriveARotation) {
-  expectError(kHead + "[[body]]\nname = \"t\"\nmass = 1.0\ninertia = [1.0, 1.0, 1.0]\n"
-                      "[[site]]\nname = \"a\"\nbody = \"t\"\nposition = [0.0, 0.0, 0.0]\n"
-                      "[[site]]\nname = \"b\"\nbody = \"t\"\nposition = [0.0, 0.0, 0.1]\n"
-                      "[[site]]\nname = \"c\"\nbody = \"t\"\nposition = [0.0, 0.0, 0.2]\n"
-                      "[[three_point_motion]]\nbody = \"t\"\npoints = [{site=\"a\"}, {site=\"b\"}, {site=\"c\"}]\n",
+  expectError(kHead +
+                  "[[body]]\nname = \"t\"\nmass = 1.0\ninertia = [1.0, 1.0, 1.0]\n"
+                  "[[site]]\nname = \"a\"\nbody = \"t\"\nposition = [0.0, 0.0, 0.0]\n"
+                  "[[site]]\nname = \"b\"\nbody = \"t\"\nposition = [0.0, 0.0, 0.1]\n"
+                  "[[site]]\nname = \"c\"\nbody = \"t\"\nposition = [0.0, 0.0, 0.2]\n"
+                  "[[three_point_motion]]\nbody = \"t\"\npoints = [{site=\"a\"}, {site=\"b\"}, "
+                  "{site=\"c\"}]\n",
               {20, 1, {"collinear"}});
 }

@@ -48,7 +48,8 @@ others = "fixed"
   EXPECT_LT(max_dx, 1e-9);
   EXPECT_LT(max_da, 1e-9);
   // hand check of the exact integral: velocity gain over the pulse = area = 0.5*0.02*50 + ...
-  const double area = 0.5 * 0.02 * 50 + 0.5 * (50 - 20) * 0.03 * 0 + (0.5 * 0.03 * (50 + -20)) + 0.5 * 0.03 * -20;
+  const double area =
+      0.5 * 0.02 * 50 + 0.5 * (50 - 20) * 0.03 * 0 + (0.5 * 0.03 * (50 + -20)) + 0.5 * 0.03 * -20;
   EXPECT_NEAR(s.body_v[0].x() - 1.5, area, 1e-12);
 }
 
@@ -67,10 +68,13 @@ TEST(PrescribedMotion, ThreePointDriveReproducesRigidRotation) {
   const int n = 2001;  // fine sampling: piecewise-linear between samples
   for (int i = 0; i < 3; ++i)
     for (int k : {0, 2}) {
-      curves += fmt::format("[[curve]]\nname = \"p{}{}\"\nquantity = \"length\"\npoints = [", i, "xyz"[k]);
+      curves += fmt::format("[[curve]]\nname = \"p{}{}\"\nquantity = \"length\"\npoints = [", i,
+                            "xyz"[k]);
       for (int j = 0; j < n; ++j) {
         const double t = T * j / (n - 1);
-        curves += fmt::format("[{:.17g}, {:.17g}],", t, exact(p0[static_cast<size_t>(i)], t)(k) - p0[static_cast<size_t>(i)](k));
+        curves +=
+            fmt::format("[{:.17g}, {:.17g}],", t,
+                        exact(p0[static_cast<size_t>(i)], t)(k) - p0[static_cast<size_t>(i)](k));
       }
       curves += "]\n";
     }
@@ -105,8 +109,8 @@ points = [ {{ site = "t1", x = {{ displacement = "p0x" }}, z = {{ displacement =
            {{ site = "t6", x = {{ displacement = "p1x" }}, z = {{ displacement = "p1z" }} }},
            {{ site = "st", x = {{ displacement = "p2x" }}, z = {{ displacement = "p2z" }} }} ]
 )",
-                                 T, curves, p0[0].x(), p0[0].y(), p0[0].z(), p0[1].x(), p0[1].y(), p0[1].z(), p0[2].x(), p0[2].y(),
-                                 p0[2].z());
+                                 T, curves, p0[0].x(), p0[0].y(), p0[0].z(), p0[1].x(), p0[1].y(),
+                                 p0[1].z(), p0[2].x(), p0[2].y(), p0[2].z());
   const Model m = test::modelFromToml(toml);
   State s = makeState(m);
   initialize(m, s);
@@ -171,4 +175,29 @@ others = "fixed"
   while (s.time < 0.5 - 1e-9) step(m, s);
   EXPECT_GT(std::abs(s.energy.external_work), 0.1);
   EXPECT_LT(std::abs(s.energy.error()) / s.energy.scale, 1e-4);
+}
+
+TEST(PrescribedMotion, AnExplicitFreeTranslationStaysFreeWithOthersFixed) {
+  // others = "fixed" holds x, y and the rotations; z = "free" falls under gravity: z = -g t^2 / 2
+  const Model m = test::modelFromToml(R"(
+format_version = 1
+[simulation]
+end_time = 0.5
+dt = 1e-4
+gravity = [3.0, 0.0, -9.81]
+[[body]]
+name = "b"
+mass = 1.0
+inertia = [1.0e-2, 1.0e-2, 1.0e-2]
+[[motion]]
+target = "b"
+others = "fixed"
+z = "free"
+)");
+  State s = makeState(m);
+  initialize(m, s);
+  while (s.time < 0.5 - 1e-9) step(m, s);
+  EXPECT_NEAR(s.body_x[0].z(), -0.5 * 9.81 * 0.25, 1e-9);
+  EXPECT_NEAR(s.body_x[0].x(), 0.0, 1e-12);  // held although gravity pulls along x
+  EXPECT_NEAR(s.body_w[0].norm(), 0.0, 1e-12);
 }
