@@ -23,26 +23,10 @@ namespace {
 
 // Largest |channel| over 0 <= t <= t_end of a run's channels.csv (row 1 names, row 2 units).
 double earlyPeak(const std::filesystem::path& csv, const std::string& channel, double t_end) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  {
-    std::stringstream ss(line);
-    for (std::string n; std::getline(ss, n, ',');) names.push_back(n);
-  }
-  const auto col =
-      static_cast<size_t>(std::find(names.begin(), names.end(), channel) - names.begin());
-  EXPECT_LT(col, names.size()) << channel;
-  std::getline(in, line);  // units
+  const auto t = io::CsvTable::read(csv.string());
   double peak = 0;
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::vector<double> v;
-    for (std::string c; std::getline(ss, c, ',');) v.push_back(std::stod(c));
-    if (v[0] > t_end) break;
-    if (v[0] >= 0 && col < v.size()) peak = std::max(peak, std::abs(v[col]));
-  }
+  for (size_t r = 1; r < t.rows() && t.number(r, "time") <= t_end; ++r)  // row 0: units
+    if (t.number(r, "time") >= 0) peak = std::max(peak, std::abs(t.number(r, channel)));
   return peak;
 }
 

@@ -4,8 +4,8 @@
 // backward), NIC = 0.2 a_rel + v_rel^2 with a_rel = a_x(T1) - a_x(head) (Bostrom 1996, UN GTR 7).
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,36 +14,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/csv_table.hpp"
 #include "support/scenario.hpp"
 
 namespace {
-
-struct Table {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> cols;
-  const std::vector<double>& col(const std::string& n) const {
-    for (size_t i = 0; i < names.size(); ++i)
-      if (names[i] == n) return cols[i];
-    throw std::runtime_error("no column " + n);
-  }
-};
-
-Table readChannels(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  Table t;
-  std::string line;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  for (std::string n; std::getline(hs, n, ',');) t.names.push_back(n);
-  t.cols.resize(t.names.size());
-  std::getline(in, line);  // units
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    size_t c = 0;
-    for (std::string v; std::getline(ss, v, ',') && c < t.cols.size(); ++c) t.cols[c].push_back(std::stod(v));
-  }
-  return t;
-}
 
 // One pass of the SAE J211-1 (Appendix C) 2-pole Butterworth section, CFC class `cfc`, sample
 // interval T; the series is extended at both ends by its point reflection about the end value
@@ -59,8 +33,10 @@ std::vector<double> j211Pass(const std::vector<double>& x, double T, double cfc)
   e.insert(e.end(), x.begin(), x.end());
   for (size_t k = 1; k <= pad; ++k) e.push_back(2 * x.back() - x[x.size() - 1 - k]);
   std::vector<double> y(e.size(), e.front());
-  for (size_t i = 2; i < e.size(); ++i) y[i] = a0 * e[i] + a1 * e[i - 1] + a2 * e[i - 2] + b1 * y[i - 1] + b2 * y[i - 2];
-  return {y.begin() + static_cast<std::ptrdiff_t>(pad), y.begin() + static_cast<std::ptrdiff_t>(pad + x.size())};
+  for (size_t i = 2; i < e.size(); ++i)
+    y[i] = a0 * e[i] + a1 * e[i - 1] + a2 * e[i - 2] + b1 * y[i - 1] + b2 * y[i - 2];
+  return {y.begin() + static_cast<std::ptrdiff_t>(pad),
+          y.begin() + static_cast<std::ptrdiff_t>(pad + x.size())};
 }
 
 std::vector<double> cfc(const std::vector<double>& x, double T, double cls) {
@@ -77,7 +53,8 @@ TEST(NicRecomputation, StemperRunNicMatchesAnIndependentComputationFromChannelsC
   const auto out = std::filesystem::temp_directory_path() / "necksim_nic_recomputation";
   std::filesystem::remove_all(out);
   const std::string cmd = fmt::format(
-      "'{}' run '{}/scenarios/rear-stemper-1.8.toml' --out '{}' --quiet --set output.report=false --set output.vtk=false "
+      "'{}' run '{}/scenarios/rear-stemper-1.8.toml' --out '{}' --quiet --set output.report=false "
+      "--set output.vtk=false "
       "--set output.iso_mme=false --set output.opensim=false > /dev/null",
       NECKSIM_BINARY, necksim::test::sourceDir(), out.string());
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
@@ -86,10 +63,15 @@ TEST(NicRecomputation, StemperRunNicMatchesAnIndependentComputationFromChannelsC
   const double nic = summary["criteria"]["NIC"]["value"].get<double>();
   const double nic_time = summary["criteria"]["NIC"]["time"].get<double>();
 
-  const Table t = readChannels(out / "channels.csv");
-  const auto& time = t.col("time");
+  const auto t = necksim::io::CsvTable::read((out / "channels.csv").string());
+  auto col = [&](const char* name) {
+    std::vector<double> v;
+    for (size_t r = 1; r < t.rows(); ++r) v.push_back(t.number(r, name));  // row 0: units
+    return v;
+  };
+  const auto time = col("time");
   const double T = time[1] - time[0];
-  const auto head = cfc(t.col("head_ax"), T, 60.0), t1 = cfc(t.col("t1_ax"), T, 60.0);
+  const auto head = cfc(col("head_ax"), T, 60.0), t1 = cfc(col("t1_ax"), T, 60.0);
   double v = 0, best = -1e300, best_t = 0;
   for (size_t k = 0; k < time.size(); ++k) {
     const double a = t1[k] - head[k];
@@ -101,6 +83,7 @@ TEST(NicRecomputation, StemperRunNicMatchesAnIndependentComputationFromChannelsC
     }
   }
   ASSERT_GT(best, 1.0);  // a real, non-trivial NIC
-  EXPECT_NEAR(nic, best, 0.01 * best) << "project " << nic << " m^2/s^2 at " << nic_time << " s, recomputed " << best << " at " << best_t;
+  EXPECT_NEAR(nic, best, 0.01 * best) << "project " << nic << " m^2/s^2 at " << nic_time
+                                      << " s, recomputed " << best << " at " << best_t;
   EXPECT_NEAR(nic_time, best_t, 2e-3);
 }
