@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <fstream>
 #include <mutex>
@@ -98,6 +99,8 @@ std::string cell(const nlohmann::json& j) {
   return {};
 }
 
+constexpr size_t kMaxCases = 1000000;  // a full factorial beyond this is a typo, not a study
+
 const char* const kCriteria[] = {"NIC", "Nkm", "Nij", "HIC15"};
 
 // One row of the sweep: what the table and sweep.json need from a case's summary.
@@ -175,6 +178,10 @@ std::vector<Case> fullFactorial(const std::vector<Axis>& axes) {
     if (!keys.insert(a.key).second)
       throwInputError(a.loc, "sweep axis", a.key, "varies a key that another axis already varies");
     n *= a.values.size();
+    if (n > kMaxCases)
+      throwInputError(a.loc, "sweep axis", a.key,
+                      fmt::format("makes the design larger than {} cases", kMaxCases), {},
+                      "fewer values, or a --design table of the cases wanted");
   }
   std::vector<Case> cases;
   cases.reserve(n);

@@ -55,6 +55,14 @@ TEST(SweepDesign, BadAxesPointAtTheArgument) {
     sweep::fullFactorial({sweep::parseAxis("a=1,2", 0), sweep::parseAxis("a=3", 1)});
   });
   EXPECT_NE(twice.find("already varies"), std::string::npos) << twice;
+  const std::string huge = inputError([] {
+    std::vector<sweep::Axis> axes;
+    for (int k = 0; k < 7; ++k)
+      axes.push_back(sweep::parseAxis(fmt::format("k{}=1,2,3,4,5,6,7,8,9,10", k), k));
+    sweep::fullFactorial(axes);
+  });
+  EXPECT_NE(huge.find("--vary #7"), std::string::npos) << huge;  // the axis that crosses 10^6 cases
+  EXPECT_NE(huge.find("larger than 1000000 cases"), std::string::npos) << huge;
 }
 
 TEST(SweepDesign, FullFactorialVariesTheLastAxisFastest) {
