@@ -1,11 +1,15 @@
 #include "app/commands.hpp"
-#include <optional>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <mutex>
+#include <optional>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -285,13 +289,39 @@ int studyCommand(const StudyArgs& a, bool terminal) {
       "s2,head_az_max_time_s,"
       "head_az_min_m_s2,head_az_min_time_s,head_t1_angle_peak_deg,head_t1_angle_peak_time_s,"
       "mean_activation,settle_max_speed_m_s,status\n";
-  for (const auto& c : activationCases(a.activation_mode, has_head_hold)) {
+  // The cases are independent: build them here (a bad scenario stops before anything runs), run
+  // and write them on --jobs threads, then tabulate in case order.
+  const auto cases = activationCases(a.activation_mode, has_head_hold);
+  std::vector<Model> models;
+  for (const auto& c : cases) {
     std::vector<std::string> ov = a.run.overrides;
     ov.insert(ov.end(), c.overrides.begin(), c.overrides.end());
-    const Model m = load(a.run.scenario, ov);
-    if (terminal && !a.run.quiet) fmt::print(stderr, "  case {}\n", c.label);
-    const RunResult r = run(m);
-    const nlohmann::json summary = writeRunOutputs(m, r, out / c.label);
+    models.push_back(load(a.run.scenario, ov));
+  }
+  std::vector<RunResult> runs(cases.size());
+  std::vector<nlohmann::json> summaries(cases.size());
+  {
+    std::atomic<size_t> next{0};
+    std::mutex print_mutex;
+    auto work = [&]() {
+      for (size_t i = next++; i < cases.size(); i = next++) {
+        runs[i] = run(models[i]);
+        summaries[i] = writeRunOutputs(models[i], runs[i], out / cases[i].label);
+        std::lock_guard<std::mutex> lock(print_mutex);
+        if (terminal && !a.run.quiet) fmt::print(stderr, "  case {} done\n", cases[i].label);
+      }
+    };
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    const size_t jobs = std::min<size_t>(a.jobs == 0 ? hw : a.jobs, cases.size());
+    std::vector<std::jthread> pool;
+    for (size_t k = 1; k < jobs; ++k) pool.emplace_back(work);
+    work();
+  }
+  for (size_t ci = 0; ci < cases.size(); ++ci) {
+    const StudyCase& c = cases[ci];
+    const Model& m = models[ci];
+    const RunResult& r = runs[ci];
+    const nlohmann::json& summary = summaries[ci];
     const auto ch = channelMap(m, r);
     auto need = [&](const std::string& n) -> const std::vector<double>& {
       auto it = ch.find(n);

@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
   study->add_option("--design", study_args.design,
                     "sweep: CSV table of cases (header: [case,]KEY,...; one row per case)");
   study->add_option("--jobs,-j", study_args.jobs,
-                    "sweep: parallel runs (default: one per hardware thread)");
+                    "activation, sweep: parallel runs (default: one per hardware thread)");
   study->add_option("--case-outputs", study_args.case_outputs,
                     "sweep: what each case writes: none | summary (default) | full");
   study
