@@ -86,14 +86,13 @@ TEST(BaseModel, OneSolidPerGroupAndSideWithTheGroupsPcsaTimesLength) {
   for (const auto& b : base.bodies) bodies.insert(b.name);
   for (const auto& t : base.ties) EXPECT_TRUE(bodies.count(t.body)) << t.name;
   EXPECT_GE(base.ties.size(), base.solids.size() * 2);
-  // with element_length longer than every piece, each piece is one hexahedron and every node is
-  // tied (parameters.csv): the muscle mass moves with the bones
+  // both end faces of every piece are tied (4 + 4 nodes), the inner sections of pieces longer
+  // than element_length are free
   size_t nodes = 0, tied = 0;
   for (const auto& s : base.solids) nodes += s.mesh.numNodes();
   for (const auto& ns : base.node_sets) tied += ns.ids.size();
-  if (par.element_length > 0.22) {
-    EXPECT_EQ(tied, nodes);
-  }
+  EXPECT_EQ(tied % 8, 0u);
+  EXPECT_GT(tied, 0u);
   EXPECT_LE(tied, nodes);
 }
 
@@ -114,6 +113,8 @@ TEST(BaseModel, CompilesWithTheMuscleMassAndAStableStepAboveTheRunStep) {
   EXPECT_GT(mass, 0.1);
   EXPECT_LT(mass, 2.0);
   EXPECT_GT(dt0, 1e-5) << "smallest element step (s) of the soft muscle prisms";
+  RecordProperty("solid_mass_kg", std::to_string(mass));
+  RecordProperty("smallest_element_step_s", std::to_string(dt0));
 }
 
 TEST(BaseModel, StemperRunEnergyAndRegressionReference) {

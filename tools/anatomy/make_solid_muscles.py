@@ -44,7 +44,7 @@ def main():
         ("density", "1060", "kg/m^3", "mammalian skeletal muscle 1.06 g/cm^3 (Mendez J & Keys A 1960, Metabolism 9:184-188, the constant commonly used for PCSA; VIVA+ 305102 itself has RO = 1.0E-6 kg/mm^3 = 1000 kg/m^3)"),
         ("shear_modulus", f"{G:.6g}", "Pa", f"small-strain shear modulus of the VIVA+ passive muscle law *MAT_OGDEN_RUBBER MID {MID} 'UX-Muscle-Zhai-et-al-2019-strainrate1e-2' (jobindjohn/vivaplus_v0.2@83b4da4 model/common/vivaplus-materials.k:2238; data/literature/vivaplus_soft_tissue_laws.csv): G = mu1 alpha1 / 2 = {mu1:g} Pa x {a:g} / 2"),
         ("bulk_modulus", f"{K:.9g}", "Pa", "from the same card's PR = 0.49 and G: K = 2 G (1 + nu) / (3 (1 - 2 nu)) (the bulk modulus LS-DYNA derives for *MAT_077_O)"),
-        ("element_length", "0.25", "m", "no source: our meshing choice, longer than every piece (the longest is 0.22 m): one hexahedron per piece, every node tied to a body (no free, sagging muscle mass); 0.02 gives free inner nodes, README.md"),
+        ("element_length", "0.04", "m", "no source: our meshing choice: a piece of length L gets ceil(L / 0.04) hexahedra; the inner nodes are free (the section can bulge); 0.02 gives the same ratings at twice the cost, one hexahedron per piece (all nodes tied) locks volumetrically, README.md"),
         ("formulation", "selective_reduced", "-", "no source: our choice (2x2x2 Gauss points: no hourglass modes, which a one-element prism with one-point integration would have)"),
         ("mass_scaling_dt", "0", "s", "no mass scaling (the stable step of these soft prisms is far above the run's step, README.md)"),
     ]
