@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <string>
 
 #include <nlohmann/json.hpp>
 

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <tuple>
 
 #include "human/solid_muscles.hpp"
 #include "solids/hex8.hpp"
@@ -87,4 +90,26 @@ TEST(SolidMuscleParams, TableGivesTheVivaPlusLawAndPis) {
   EXPECT_GT(p.density, 1000.0);
   EXPECT_LT(p.density, 1100.0);
   EXPECT_GT(p.element_length, 0.0);
+}
+
+TEST(SolidMuscleParams, RejectsOutOfRangeAndMissingValues) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string good =
+      "specific_tension,500000,Pa,x\ndensity,1060,kg/"
+      "m^3,x\nbulk_modulus,1e5,Pa,x\nelement_length,0.04,m,x\nmass_scaling_dt,0,s,x\n";
+  auto write = [&](const std::string& name, const std::string& rows) {
+    const auto p = dir / name;
+    std::ofstream(p) << "parameter,value,unit,source\n" << rows;
+    return p;
+  };
+  EXPECT_NO_THROW(
+      human::readSolidMuscleParams(write("necksim_sm_ok.csv", good + "shear_modulus,3200,Pa,x\n")));
+  EXPECT_THROW(
+      human::readSolidMuscleParams(write("necksim_sm_neg.csv", good + "shear_modulus,-1,Pa,x\n")),
+      InputError);
+  EXPECT_THROW(human::readSolidMuscleParams(write("necksim_sm_missing.csv", good)), InputError);
+  EXPECT_THROW(
+      human::readSolidMuscleParams(
+          write("necksim_sm_form.csv", good + "shear_modulus,3200,Pa,x\nformulation,full,-,x\n")),
+      InputError);
 }
