@@ -1178,8 +1178,8 @@ HeadNeckOptions readHeadNeckOptions(io::TableReader& r) {
   o.channels = r.boolean("channels", true);
   o.joint_damping_ratio = r.number("joint_damping_ratio", 1.0, io::Range::nonNegative());
   o.muscle_model = r.choice("muscle_model", {"spring_dashpot", "solid"}, "spring_dashpot");
-  if (o.muscle_model == "solid" &&
-      (o.postural || r.has("activation_level") || r.has("group_activation")))
+  if (o.muscle_model == "solid" && (o.postural || o.postural_tone || o.activation != "cadaver" ||
+                                    r.has("activation_level") || r.has("group_activation")))
     r.fail("muscle_model", "\"solid\" (passive solid muscles) takes no activation", "\"solid\"",
            "\"spring_dashpot\" for activated muscles");
   return o;

@@ -153,3 +153,18 @@ TEST(BaseModel, StemperRunEnergyAndRegressionReference) {
   EXPECT_NEAR(ratings[0]["mean_overall"].get<double>(), ref["mean_overall"].get<double>(),
               ref["mean_overall_tolerance"].get<double>());
 }
+
+TEST(BaseModel, SolidMusclesRefuseAnyActivation) {
+  // passive solids have no active part: an activation preset other than the cadaver is an error
+  // at the builder's table, not silently ignored
+  for (const char* extra : {"head_neck.activation=\"human_with_notice\"",
+                            "head_neck.postural_activation=\"balance\""}) {
+    try {
+      (void)compile(
+          io::readScenario(test::sourceDir() + "/scenarios/rear-stemper-1.8-base.toml", {extra}));
+      ADD_FAILURE() << extra << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("takes no activation"), std::string::npos) << e.what();
+    }
+  }
+}
