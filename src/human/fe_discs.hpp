@@ -4,18 +4,93 @@
 // segment C2-C3 ... C7-T1 a hexahedral disc (nucleus and fibre-reinforced annulus) is meshed
 // between the facing endplates (data/human/head_neck/endplates.csv), its endplate nodes are tied
 // to the two vertebrae (their mass and inertia join the bodies), and its materials come from
-// data/human/head_neck/mechanics/disc_continuum_material.csv. C0-C1 and C1-C2 have no disc and
-// keep their joints.
+// data/human/head_neck/mechanics/disc_continuum_material.csv; the modelling choices (mesh
+// resolution, nucleus area fraction, fibre sheets, interface penalty) are in
+// data/human/head_neck/discs/fe_disc_model.csv. C0-C1 and C1-C2 have no disc and keep their
+// joints. See docs/model/fe-discs.md.
+//
+// Per level `L` ("C4-C5") the builder adds: solids `disc_<L>_nucleus` and `disc_<L>_annulus`
+// (separate node sets: the engine has one material per solid and no shared nodes between
+// solids), node sets and ties of their endplate faces to the two vertebrae, a penalty contact of
+// the nucleus's lateral surface against the annulus (the bonded interface, compression part), and
+// (with `channels`) the channels disc_<L>_annulus_energy, disc_<L>_nucleus_energy (J) and
+// disc_<L>_von_mises_anterior / _posterior (Pa, annulus, mid-height outer ring).
 #include <string>
 #include <vector>
 
+#include "core/math.hpp"
 #include "human/head_neck.hpp"
 #include "model/spec.hpp"
+#include "solids/materials/material.hpp"
+#include "solids/mesh.hpp"
 
 namespace necksim::human {
 
-/// Adds the solids, node sets, ties and channels of the FE discs of `levels` (e.g. "C4-C5") to
-/// `spec`, whose vertebral bodies already exist (global positions of the seated posture).
+/// One endplate as in endplates.csv (global frame, m): centre, unit normal pointing out of the
+/// vertebra into the disc, AP depth and lateral width (full lengths, m).
+struct DiscPlate {
+  Vec3 centre = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+  double ap_depth = 0.0;
+  double lateral_width = 0.0;
+};
+
+/// Mesh resolution and partition of a disc (dimensionless counts and fractions).
+struct DiscMeshOptions {
+  int core = 4;  // elements per side of the nucleus's central square (even, >= 2); 4 core around
+  int nucleus_rings = 1;  // element rings from the central square to the nucleus boundary
+  int annulus_rings = 3;  // element rings of the annulus
+  int layers = 4;         // elements through the height (>= 3)
+  double nucleus_area_fraction = 0.45;  // nucleus / disc cross-section area, (0, 1)
+  /// 1: the cross-section goes linearly from the lower plate's ellipse to the upper one's (a
+  /// frustum); 0: both ends take the mean of the two ellipses (a cylinder); in between: blended.
+  double section_interpolation = 1.0;
+};
+
+/// The meshed disc. Node ids are 1-based per solid; node (p, k) of the 2D pattern p at layer k
+/// (k = 0 on the lower endplate ... layers on the upper one).
+struct DiscMesh {
+  solids::HexMesh nucleus, annulus;
+  std::vector<long> nucleus_lower, nucleus_upper;  // node ids on the lower / upper endplate
+  std::vector<long> annulus_lower, annulus_upper;
+  std::vector<long> nucleus_interface;  // nucleus boundary nodes off the endplates (contact slaves)
+  std::vector<solids::MaterialAxes> annulus_axes;  // per annulus element: circumferential, axial
+  long annulus_anterior_element = 0, annulus_posterior_element = 0;  // outer ring, mid-height
+  // disc frame (global, unit): x anterior, y left, z along the spine (mean of the plate normals)
+  Vec3 ex = Vec3::UnitX(), ey = Vec3::UnitY(), ez = Vec3::UnitZ();
+  Vec3 lower_centre = Vec3::Zero(), upper_centre = Vec3::Zero();  // m, face centres (on the plates)
+  double height = 0.0;  // m, (upper_centre - lower_centre) . ez
+};
+
+/// Meshes a disc between the superior plate of the lower vertebra (`lower`, normal up) and the
+/// inferior plate of the upper one (`upper`, normal down). Axis ez = the mean of the two plate
+/// normals; the disc is centred on the line along ez through the midpoint of the plate centres,
+/// its faces lie in the two endplate planes. The cross-section is the ellipse of the plate's depth
+/// (along ex) and width (along ey) at each end, interpolated linearly in between (an elliptical
+/// frustum; with tilted plates a wedge). In the plane the pattern is an O-grid: a central square of
+/// core x core elements, `nucleus_rings` rings to the nucleus boundary (the ellipse scaled by
+/// sqrt(nucleus_area_fraction)), then `annulus_rings` rings to the outer boundary, 4 core
+/// elements around. Throws InputError at `loc` for invalid options or a degenerate geometry.
+DiscMesh meshDisc(const DiscPlate& lower, const DiscPlate& upper, const DiscMeshOptions& opt,
+                  const SourceLoc& loc);
+
+/// Small-strain shear and bulk moduli (Pa) of the LS-DYNA Hill foam
+/// W = sum_j C_j/b_j (l1^b_j + l2^b_j + l3^b_j - 3 + (J^(-n b_j) - 1)/n):
+/// mu = 1/2 sum C_j b_j, K = (1/3 + n) sum C_j b_j. C: Pa; b, n: dimensionless.
+void hillFoamSmallStrainModuli(const std::vector<double>& C, const std::vector<double>& b, double n,
+                               double& mu, double& K);
+
+/// Holzapfel-Gasser-Ogden fibre constants (k1 in Pa, k2 dimensionless) whose uniaxial nominal
+/// fibre stress P(e) = (1 + e) 2 k1 (I4 - 1) exp(k2 (I4 - 1)^2), I4 = (1 + e)^2, passes through
+/// two points of a toe-then-linear fibre curve: P(2 e_toe) = E_lin e_toe (the linear region's line
+/// at twice its x-intercept) and P(e_peak) = s_peak. Throws InputError at `loc` when no k2 >= 0
+/// fits (the curve is less convex than the quadratic fibre) or an input is not positive.
+void fitHgoFibre(double e_toe, double E_lin, double e_peak, double s_peak, const SourceLoc& loc,
+                 double& k1, double& k2);
+
+/// Adds the solids, node sets, ties, contacts and channels of the FE discs of `levels` (e.g.
+/// "C4-C5") to `spec`, whose vertebral bodies already exist (global positions of the seated
+/// posture).
 void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& levels, Spec& spec);
 
 }  // namespace necksim::human
