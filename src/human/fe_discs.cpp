@@ -213,6 +213,7 @@ DiscMesh meshDisc(const DiscPlate& lower, const DiscPlate& upper, const DiscMesh
             ax += X(c[static_cast<size_t>(a + 4)]) - X(c[static_cast<size_t>(a)]);
           d.annulus_axes.push_back({circ.normalized(), ax.normalized()});
           const int sector = p.quad_sector[static_cast<size_t>(qi)];
+          d.annulus_sector.push_back(sector);
           if (p.quad_ring[static_cast<size_t>(qi)] == R && k == nz / 2) {
             if (sector == 0) d.annulus_anterior_element = eid;
             if (sector == 2 * o.core) d.annulus_posterior_element = eid;
@@ -229,6 +230,50 @@ DiscMesh meshDisc(const DiscPlate& lower, const DiscPlate& upper, const DiscMesh
     solids::validateHexMesh(mesh, loc);
   }
   return d;
+}
+
+std::vector<DiscSector> annulusSectors(const DiscMesh& d) {
+  const solids::HexMesh& a = d.annulus;
+  int ns = 0;
+  for (int sct : d.annulus_sector) ns = std::max(ns, sct + 1);
+  std::vector<DiscSector> out(static_cast<size_t>(ns));
+  std::vector<std::vector<int>> local(static_cast<size_t>(ns), std::vector<int>(a.numNodes(), -1));
+  std::vector<Vec3> ax1(static_cast<size_t>(ns), Vec3::Zero()),
+      ax2(static_cast<size_t>(ns), Vec3::Zero());
+  for (size_t e = 0; e < a.numElements(); ++e) {
+    const auto sct = static_cast<size_t>(d.annulus_sector[e]);
+    solids::HexMesh& m = out[sct].mesh;
+    std::array<int, 8> c{};
+    for (size_t k = 0; k < 8; ++k) {
+      const auto g = static_cast<size_t>(a.connectivity[e][k]);
+      int& l = local[sct][g];
+      if (l < 0) {
+        l = static_cast<int>(m.node_ids.size());
+        m.node_ids.push_back(a.node_ids[g]);
+        m.coords.insert(m.coords.end(),
+                        {a.coords[3 * g], a.coords[3 * g + 1], a.coords[3 * g + 2]});
+      }
+      c[k] = l;
+    }
+    m.element_ids.push_back(a.element_ids[e]);
+    m.part_ids.push_back(a.part_ids[e]);
+    m.connectivity.push_back(c);
+    ax1[sct] += d.annulus_axes[e].axis1;
+    ax2[sct] += d.annulus_axes[e].axis2;
+  }
+  auto pick = [&](const std::vector<long>& ids, size_t sct) {
+    std::vector<long> r;
+    for (long id : ids)
+      if (local[sct][static_cast<size_t>(id - 1)] >= 0) r.push_back(id);
+    return r;
+  };
+  for (size_t sct = 0; sct < out.size(); ++sct) {
+    out[sct].lower = pick(d.annulus_lower, sct);
+    out[sct].upper = pick(d.annulus_upper, sct);
+    out[sct].axes = {ax1[sct].normalized(), ax2[sct].normalized()};
+    solids::validateHexMesh(out[sct].mesh, {});
+  }
+  return out;
 }
 
 // --------------------------------------------------------------------------- materials -------
@@ -332,6 +377,7 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
   const int sheets = count("fibre_sheets_per_family");
   const double ms_dt = par("mass_scaling_dt");
   const bool one_point = count("one_point_elements") != 0;
+  const bool split_sectors = count("annulus_solid_per_sector") != 0;
 
   // --- nucleus: *MAT_VISCOELASTIC G(t) = Ginf + (G0 - Ginf) exp(-beta t), bulk K -> neo-Hookean
   // with mu = G0, kappa = K and one Prony term g = 1 - Ginf/G0, tau = 1/beta on the isochoric part
@@ -435,16 +481,43 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
     hp.formulation =
         one_point ? solids::Hex8Formulation::OnePoint : solids::Hex8Formulation::SelectiveReduced;
     const std::string base = "disc_" + level;
-    for (int part = 0; part < 2; ++part) {
+    // parts: the nucleus, then the annulus as one solid (per-element axes) or one per sector
+    struct Part {
+      std::string name;
+      const solids::HexMesh* mesh;
+      const std::vector<long>* lower;
+      const std::vector<long>* upper;
+      std::vector<solids::MaterialAxes> axes;
+    };
+    std::vector<Part> parts{
+        {base + "_nucleus", &d.nucleus, &d.nucleus_lower, &d.nucleus_upper, {}}};
+    const std::vector<DiscSector> sectors =
+        split_sectors ? annulusSectors(d) : std::vector<DiscSector>{};
+    std::string anterior_solid = base + "_annulus", posterior_solid = base + "_annulus";
+    if (split_sectors) {
+      for (size_t i = 0; i < sectors.size(); ++i)
+        parts.push_back({fmt::format("{}_annulus_s{}", base, i),
+                         &sectors[i].mesh,
+                         &sectors[i].lower,
+                         &sectors[i].upper,
+                         {sectors[i].axes}});
+      anterior_solid = base + "_annulus_s0";
+      posterior_solid = fmt::format("{}_annulus_s{}", base, 2 * mo.core);
+    } else {
+      parts.push_back(
+          {base + "_annulus", &d.annulus, &d.annulus_lower, &d.annulus_upper, d.annulus_axes});
+    }
+    for (size_t pi = 0; pi < parts.size(); ++pi) {
+      const int part = pi == 0 ? 0 : 1;
       SolidSpec s;
-      s.name = base + (part == 0 ? "_nucleus" : "_annulus");
+      s.name = parts[pi].name;
       s.loc = SourceLoc{plates.path(), 1, 1};
-      s.mesh = part == 0 ? d.nucleus : d.annulus;
+      s.mesh = *parts[pi].mesh;
       s.material = part == 0 ? nuc : ann;
       s.material_kind = part == 0 ? "neo_hookean" : "fibre_annulus";
       s.material_loc = part == 0 ? mat.loc("nucleus", "G0_short_time_shear_Pa") : la;
       s.params = hp;
-      if (part == 1) s.axes = d.annulus_axes;
+      s.axes = parts[pi].axes;
       if (ms_dt > 0) {
         s.mass_scaling_dt = ms_dt;
         s.mass_scaling_loc = model.loc("", "mass_scaling_dt");
@@ -457,8 +530,7 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
         ns.loc = opt.loc;
         ns.solid = solid;
         ns.has_ids = true;
-        ns.ids = part == 0 ? (face == 0 ? d.nucleus_lower : d.nucleus_upper)
-                           : (face == 0 ? d.annulus_lower : d.annulus_upper);
+        ns.ids = face == 0 ? *parts[pi].lower : *parts[pi].upper;
         spec.node_sets.push_back(ns);
         TieSpec t;
         t.name = ns.name + "_tie";
@@ -476,24 +548,28 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
       ns.has_ids = true;
       ns.ids = d.nucleus_interface;
       spec.node_sets.push_back(ns);
-      ContactSpec c;
-      c.name = base + "_interface";
-      c.loc = opt.loc;
-      c.slave = ns.name;
-      c.slave_loc = opt.loc;
-      c.master = ContactSpec::Master::Solid;
-      c.master_loc = opt.loc;
-      c.master_solid = base + "_annulus";
-      c.stiffness = ContactSpec::Stiffness::Scale;
-      c.scale = interface_scale;
-      c.stiffness_loc = model.loc("", "interface_penalty_scale");
-      spec.contacts.push_back(c);
+      for (size_t pi = 1; pi < parts.size(); ++pi) {
+        ContactSpec c;
+        c.name = parts[pi].name + "_interface";
+        c.loc = opt.loc;
+        c.slave = ns.name;
+        c.slave_loc = opt.loc;
+        c.master = ContactSpec::Master::Solid;
+        c.master_loc = opt.loc;
+        c.master_solid = parts[pi].name;
+        c.stiffness = ContactSpec::Stiffness::Scale;
+        c.scale = interface_scale;
+        c.stiffness_loc = model.loc("", "interface_penalty_scale");
+        spec.contacts.push_back(c);
+      }
     }
     if (opt.channels) {
       for (const auto& [suffix, solid, quantity] :
            {std::tuple{"annulus_energy", "_annulus", "strain_energy"},
             std::tuple{"nucleus_energy", "_nucleus", "internal_energy"}}) {
         ChannelSpec ch;
+        if (split_sectors && std::string(suffix) == "annulus_energy")
+          continue;  // one per sector: not summed
         ch.name = base + "_" + suffix;
         ch.loc = opt.loc;
         ch.kind = ChannelKind::Solid;
@@ -501,14 +577,14 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
         ch.quantity = quantity;
         spec.channels.push_back(ch);
       }
-      for (const auto& [suffix, e] :
-           {std::pair{"von_mises_anterior", d.annulus_anterior_element},
-            std::pair{"von_mises_posterior", d.annulus_posterior_element}}) {
+      for (const auto& [suffix, e, solid] :
+           {std::tuple{"von_mises_anterior", d.annulus_anterior_element, anterior_solid},
+            std::tuple{"von_mises_posterior", d.annulus_posterior_element, posterior_solid}}) {
         ChannelSpec ch;
         ch.name = base + "_" + suffix;
         ch.loc = opt.loc;
         ch.kind = ChannelKind::Solid;
-        ch.element = base + "_annulus";
+        ch.element = solid;
         ch.element_id = e;
         ch.quantity = "von_mises";
         spec.channels.push_back(ch);

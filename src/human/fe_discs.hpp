@@ -55,6 +55,7 @@ struct DiscMesh {
   std::vector<long> annulus_lower, annulus_upper;
   std::vector<long> nucleus_interface;  // nucleus boundary nodes off the endplates (contact slaves)
   std::vector<solids::MaterialAxes> annulus_axes;  // per annulus element: circumferential, axial
+  std::vector<int> annulus_sector;  // per annulus element: angular sector 0 .. 4 core - 1
   long annulus_anterior_element = 0, annulus_posterior_element = 0;  // outer ring, mid-height
   // disc frame (global, unit): x anterior, y left, z along the spine (mean of the plate normals)
   Vec3 ex = Vec3::UnitX(), ey = Vec3::UnitY(), ez = Vec3::UnitZ();
@@ -73,6 +74,18 @@ struct DiscMesh {
 /// elements around. Throws InputError at `loc` for invalid options or a degenerate geometry.
 DiscMesh meshDisc(const DiscPlate& lower, const DiscPlate& upper, const DiscMeshOptions& opt,
                   const SourceLoc& loc);
+
+/// One angular sector of the annulus as a mesh of its own (node and element ids of the annulus
+/// kept), its endplate node ids and one pair of material axes (the mean of its elements'): the
+/// annulus split into 4 core solids, each with its own fibre axes, for engines that take one
+/// pair of axes per solid. Adjacent sectors share no nodes: they are joined through the tied
+/// endplates only (no circumferential continuity: no hoop stress across sectors).
+struct DiscSector {
+  solids::HexMesh mesh;
+  std::vector<long> lower, upper;
+  solids::MaterialAxes axes;
+};
+std::vector<DiscSector> annulusSectors(const DiscMesh& d);
 
 /// Small-strain shear and bulk moduli (Pa) of the LS-DYNA Hill foam
 /// W = sum_j C_j/b_j (l1^b_j + l2^b_j + l3^b_j - 3 + (J^(-n b_j) - 1)/n):

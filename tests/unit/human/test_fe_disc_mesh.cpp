@@ -228,3 +228,32 @@ TEST(FeDiscMaterial, HgoFibreFitPassesThroughBothCurvePoints) {
   // a curve less convex than the quadratic fibre has no k2 >= 0
   EXPECT_THROW(human::fitHgoFibre(0.01, 1e6, 0.105, 2e4, {}, k1, k2), InputError);
 }
+
+TEST(FeDiscMesh, AnnulusSectorsPartitionTheAnnulus) {
+  const DiscPlate lo = plate({0, 0, 0}, {0, 0, 1}, 0.017, 0.030),
+                  up = plate({0, 0, 0.005}, {0, 0, -1}, 0.021, 0.027);
+  DiscMeshOptions o;
+  o.section_interpolation = 0.0;  // a cylinder of the mean ellipse: axial walls
+  const DiscMesh d = human::meshDisc(lo, up, o, {});
+  const auto sectors = human::annulusSectors(d);
+  ASSERT_EQ(sectors.size(), static_cast<size_t>(4 * o.core));
+  size_t ne = 0, nl = 0;
+  double V = 0;
+  for (size_t i = 0; i < sectors.size(); ++i) {
+    const auto& s = sectors[i];
+    ne += s.mesh.numElements();
+    nl += s.lower.size();
+    V += stats(s.mesh).volume;
+    EXPECT_EQ(s.lower.size(),
+              static_cast<size_t>(2 * (o.annulus_rings + 1)));  // two radial lines of nodes
+    // one pair of axes per sector: around the disc at the sector's mid-angle, and axial
+    const double th = 2 * std::numbers::pi * (static_cast<double>(i) + 0.5) / (4 * o.core);
+    const Vec3 tangent =
+        Vec3(-0.5 * 0.019 * std::sin(th), 0.5 * 0.0285 * std::cos(th), 0).normalized();
+    EXPECT_GT(s.axes.axis1.dot(tangent), 0.99) << i;
+    EXPECT_GT(s.axes.axis2.dot(Vec3::UnitZ()), 0.99) << i;
+  }
+  EXPECT_EQ(ne, d.annulus.numElements());
+  EXPECT_EQ(nl, 2 * d.annulus_lower.size());  // every radial line of nodes belongs to two sectors
+  EXPECT_NEAR_REL(V, stats(d.annulus).volume, 1e-12, 0.0);
+}

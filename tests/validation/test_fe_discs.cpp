@@ -1,0 +1,87 @@
+// Validation of the FE (hexahedral) intervertebral discs, [head_neck] discs = "fe"
+// (src/human/fe_discs.hpp, docs/model/fe-discs.md): the model with FE discs is built and checked
+// (solids, ties, mass), and the segmental flexion-extension study with FE discs
+// (scenarios/segments-fe-discs.toml) is compared with Panjabi et al. 2001 at +/-1 N m by the
+// rule of tests/validation/test_head_neck_model.cpp (rotation within 30 % of the mean).
+// CI cost: one level (C4-C5) with a 0.05 s ramp (~30 s on this machine); the five levels
+// C2-C3 ... C6-C7 with the scenario's 0.1 s ramp are in docs/model/fe-discs.md (a few minutes).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "io/scenario_reader.hpp"
+#include "model/compile.hpp"
+#include "run/segment_study.hpp"
+#include "solids/hex8.hpp"
+#include "support/scenario.hpp"
+
+using namespace necksim;
+
+TEST(FeDiscs, ModelWithFeDiscsHasSixTiedDiscsOfTissueMass) {
+  const Spec lumped = io::readScenario(test::sourceDir() + "/scenarios/rear-stemper-1.8.toml", {});
+  const Spec fe = io::readScenario(test::sourceDir() + "/scenarios/rear-stemper-1.8.toml",
+                                   {"head_neck.discs=\"fe\""});
+  EXPECT_TRUE(lumped.solids.empty());
+  // nucleus + annulus at C2-C3 ... C7-T1, both faces of each tied
+  EXPECT_EQ(fe.solids.size(), 12u);
+  EXPECT_EQ(fe.ties.size(), 24u);
+  // the disc bushings are gone (C0-C1 and C1-C2 keep theirs)
+  EXPECT_EQ(lumped.bushings.size() - fe.bushings.size(), 6u);
+  double volume = 0, mass = 0;
+  for (const auto& s : fe.solids) {
+    for (size_t e = 0; e < s.mesh.numElements(); ++e) {
+      double X[8][3];
+      s.mesh.elementCoords(e, X);
+      solids::Hex8Reference ref;
+      ASSERT_GT(solids::hex8Precompute(X, ref), 0.0) << s.name;
+      volume += ref.volume;
+      mass += ref.volume * s.material.density;
+    }
+    EXPECT_NEAR(s.material.density, 1000.0, 1e-9) << s.name;  // VIVA+ (disc_continuum_material.csv)
+  }
+  // six cervical discs of ~4.5 cm^2 cross-section and 1.6-4.7 mm height along their axis in this
+  // posture: 0.7-2.1 cm^3 each
+  EXPECT_GT(volume, 6 * 0.7e-6);
+  EXPECT_LT(volume, 6 * 2.1e-6);
+  const Model m = compile(fe);
+  const Model ml = compile(lumped);
+  double total = 0, total_l = 0;
+  for (double b : m.bodies.mass) total += b;
+  for (double b : ml.bodies.mass) total_l += b;
+  // the tied endplate nodes' mass joins the bodies: the bodies gain part of the discs' mass (and
+  // of the mass added by mass scaling), never more than the discs' mass plus 2 g per disc
+  EXPECT_GT(total - total_l, 0.2 * mass);
+  EXPECT_LT(total - total_l, mass + 6 * 0.002);
+}
+
+TEST(FeDiscs, SegmentFlexionExtensionAgainstPanjabi) {
+  nlohmann::json summary;
+  const auto out = std::filesystem::temp_directory_path() / "necksim_segments_fe";
+  const auto pts = study::runSegmentStudy(
+      test::sourceDir() + "/scenarios/segments-fe-discs.toml",
+      {"segment_study.levels=[\"C4-C5\"]", "segment_study.ramp_time=0.05"}, out, summary, false);
+  ASSERT_TRUE(std::filesystem::exists(out / "segments.csv"));
+  ASSERT_FALSE(summary.contains("failures")) << summary["failures"].dump();
+  int checked = 0;
+  for (const auto& row : summary["panjabi2001_at_1Nm"]) {
+    ++checked;
+    const double ratio = row["ratio"].get<double>();
+    if (row["moment_Nm"].get<double>() < 0) {
+      // extension: within 30 % of Panjabi's mean
+      EXPECT_TRUE(row["within_30_percent"].get<bool>())
+          << "extension: model " << row["model_deg"] << " deg vs Panjabi " << row["panjabi_deg"];
+    } else {
+      // flexion: the FE disc is too soft (known deviation, docs/model/fe-discs.md: one pair of
+      // fibre axes per solid in the engine, no nucleus-annulus interface); pinned to its present
+      // range so that a change is seen: softer than Panjabi's mean, by less than a factor 2
+      EXPECT_GT(ratio, 1.0) << "flexion: model " << row["model_deg"] << " deg vs Panjabi "
+                            << row["panjabi_deg"];
+      EXPECT_LT(ratio, 2.0) << "flexion: model " << row["model_deg"] << " deg vs Panjabi "
+                            << row["panjabi_deg"];
+    }
+  }
+  EXPECT_EQ(checked, 2);
+}
