@@ -41,8 +41,11 @@ std::vector<solids::Hex8Output> referenceOutputs(
   std::vector<solids::Hex8Output> out(ne);
   std::vector<double> v(s.mesh.coords.size(), 0.0), f(s.mesh.coords.size(), 0.0);
   std::vector<double> hist(ne * solids::hex8HistorySize(s.params, s.material), 0.0);
-  std::vector<solids::MaterialAxes> axes(s.axes.empty() ? 0 : ne,
-                                         s.axes.empty() ? solids::MaterialAxes{} : s.axes[0]);
+  std::vector<solids::MaterialAxes> axes;  // one pair per element, or one for the whole solid
+  if (s.axes.size() == ne)
+    axes = s.axes;
+  else if (!s.axes.empty())
+    axes.assign(ne, s.axes[0]);
   const solids::Hex8Block block{&s.params, &s.material, s.mesh.connectivity, ref, gauss, axes};
   solids::Hex8BlockTotals totals;
   solids::hex8BlockInternalForces(block, s.mesh.coords.data(), v.data(), 0.0,
@@ -336,7 +339,10 @@ void compileSolids(CompileContext& ctx, SolidPrep& prep) {
     b.connectivity = s.mesh.connectivity;
     b.reference = std::move(prep.reference[i]);
     b.gauss = std::move(prep.gauss[i]);
-    if (!s.axes.empty()) b.axes.assign(s.mesh.numElements(), s.axes[0]);
+    if (s.axes.size() == s.mesh.numElements())
+      b.axes = s.axes;  // per element (a builder's annulus: fibres follow the wall)
+    else if (!s.axes.empty())
+      b.axes.assign(s.mesh.numElements(), s.axes[0]);
     b.element_ids = s.mesh.element_ids;
     b.node_ids = s.mesh.node_ids;
     b.element_locs = s.mesh.element_locs;

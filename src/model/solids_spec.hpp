@@ -25,7 +25,8 @@ struct SolidSpec {
   std::string material_kind;        // "elastic", ... (for messages and summaries)
   SourceLoc material_loc;
   solids::Hex8Params params;
-  /// Material axes (fibre_annulus): one pair for the whole solid (empty: global x, y).
+  /// Material axes (fibre_annulus): one pair for the whole solid, or one per element (builders;
+  /// the scenario file gives one pair); empty: global x, y.
   std::vector<solids::MaterialAxes> axes;
   std::optional<double> mass_scaling_dt;  // s: the time step the run should reach (see docs)
   SourceLoc mass_scaling_loc;
