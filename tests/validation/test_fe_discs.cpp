@@ -86,3 +86,29 @@ TEST(FeDiscs, SegmentFlexionExtensionAgainstPanjabi) {
   }
   EXPECT_EQ(checked, 2);
 }
+
+TEST(FeDiscs, AnnulusFibresFollowTheWallElementByElement) {
+  // the builder gives one pair of material axes per annulus element; the compiled block keeps
+  // them (not the first pair for all): the circumferential axis turns around the disc
+  const Spec spec = io::readScenario(test::sourceDir() + "/scenarios/rear-stemper-1.8.toml",
+                                     {"head_neck.discs=\"fe\""});
+  const Model m = compile(spec);
+  int checked = 0;
+  for (size_t i = 0; i < spec.solids.size(); ++i) {
+    const auto& s = spec.solids[i];
+    if (s.name.find("annulus") == std::string::npos) continue;
+    const auto& b = m.solids.blocks[i];
+    ASSERT_EQ(s.axes.size(), s.mesh.numElements()) << s.name;
+    ASSERT_EQ(b.axes.size(), s.axes.size()) << s.name;
+    double min_dot = 1.0;
+    for (size_t e = 0; e < b.axes.size(); ++e) {
+      EXPECT_NEAR((b.axes[e].axis1 - s.axes[e].axis1).norm(), 0.0, 1e-12)
+          << s.name << " element " << e;
+      min_dot = std::min(min_dot, b.axes[e].axis1.dot(b.axes[0].axis1));
+    }
+    EXPECT_LT(min_dot, -0.9) << s.name
+                             << ": some element's circumferential axis points the other way round";
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);
+}
