@@ -9,7 +9,7 @@ n=${1:-5}
 shift || true
 scenarios=("$@")
 if [ ${#scenarios[@]} -eq 0 ]; then
-  scenarios=(scenarios/rear-stemper-1.8.toml scenarios/rear-t1-8kmh.toml scenarios/head-neck-gravity.toml
+  scenarios=(scenarios/rear-stemper-1.8.toml scenarios/rear-stemper-1.8-base.toml scenarios/rear-t1-8kmh.toml scenarios/head-neck-gravity.toml
              scenarios/rear-sled-8kmh.toml scenarios/rear-sled-8kmh-slope.toml scenarios/rear-sled-8kmh-torso-driven.toml)
 fi
 bin=build/release/necksim
