@@ -1190,12 +1190,9 @@ void buildHeadNeck(const HeadNeckOptions& opt, Spec& spec) {
 }
 
 void registerHeadNeckBuilder() {
-  auto& b = io::scenarioBuilders();
-  for (const auto& e : b)
-    if (e.table == "head_neck") return;
-  b.push_back({"head_neck", [](io::TableReader& r, Spec& spec) {
-                 buildHeadNeck(readHeadNeckOptions(r), spec);
-               }});
+  io::registerScenarioBuilder("head_neck", [](io::TableReader& r, Spec& spec) {
+    buildHeadNeck(readHeadNeckOptions(r), spec);
+  });
 }
 
 }  // namespace necksim::human

@@ -627,12 +627,9 @@ void buildUpperBody(const UpperBodyOptions& opt, Spec& spec) {
 }
 
 void registerUpperBodyBuilder() {
-  auto& b = io::scenarioBuilders();
-  for (const auto& e : b)
-    if (e.table == "upper_body") return;
-  b.push_back({"upper_body", [](io::TableReader& r, Spec& spec) {
-                 buildUpperBody(readUpperBodyOptions(r), spec);
-               }});
+  io::registerScenarioBuilder("upper_body", [](io::TableReader& r, Spec& spec) {
+    buildUpperBody(readUpperBodyOptions(r), spec);
+  });
 }
 
 }  // namespace necksim::human

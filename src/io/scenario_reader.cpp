@@ -1,5 +1,7 @@
 #include "io/scenario_reader.hpp"
 
+#include <utility>
+
 #include <cctype>
 #include <fstream>
 #include <sstream>
@@ -13,6 +15,14 @@ namespace necksim::io {
 std::vector<ScenarioBuilder>& scenarioBuilders() {
   static std::vector<ScenarioBuilder> b;
   return b;
+}
+
+void registerScenarioBuilder(const std::string& table,
+                             std::function<void(TableReader&, Spec&)> build) {
+  auto& b = scenarioBuilders();
+  for (const auto& e : b)
+    if (e.table == table) return;
+  b.push_back({table, std::move(build)});
 }
 
 namespace {

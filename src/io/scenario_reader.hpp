@@ -20,15 +20,20 @@ struct ScenarioBuilder {
   std::function<void(TableReader&, Spec&)> build;
 };
 std::vector<ScenarioBuilder>& scenarioBuilders();
+/// Registers a builder for `table` once (a second call for the same table does nothing).
+void registerScenarioBuilder(const std::string& table,
+                             std::function<void(TableReader&, Spec&)> build);
 
 /// Parses `path` and applies `overrides` ("a.b.c=value") to the document; `ctx` receives the
 /// file context (source positions of overridden values). For readers of special scenario kinds.
-toml::table parseScenarioDocument(const std::string& path, const std::vector<std::string>& overrides, TomlContext& ctx);
+toml::table parseScenarioDocument(const std::string& path,
+                                  const std::vector<std::string>& overrides, TomlContext& ctx);
 
 /// Parses `path`, applies `overrides` ("a.b.c=value"), and builds the Spec.
 Spec readScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
-/// An orientation table `key` = {axis, angle_deg} | {quaternion} | {cardan_xyz_deg}; identity if absent.
+/// An orientation table `key` = {axis, angle_deg} | {quaternion} | {cardan_xyz_deg}; identity if
+/// absent.
 Quat readOrientation(TableReader& r, std::string_view key);
 
 /// Builds a Spec from TOML text (tests); `name` is used as the file name in messages.
