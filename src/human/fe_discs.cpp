@@ -350,6 +350,25 @@ double ellipsePerimeter(double a, double b) {
 
 }  // namespace
 
+std::vector<long> bondedAnnulusIds(const DiscMesh& d) {
+  // both parts place a pattern node at layer k by the same arithmetic: coincident nodes are
+  // bitwise equal; a relative 1e-9 of the disc height is the tolerance all the same
+  const double tol = 1e-9 * std::max(d.height, 1e-3);
+  std::vector<long> ids(d.annulus.numNodes(), 0);
+  long next = 0;
+  for (long id : d.nucleus.node_ids) next = std::max(next, id);
+  for (size_t n = 0; n < d.annulus.numNodes(); ++n) {
+    const Vec3 a(d.annulus.coords[3 * n], d.annulus.coords[3 * n + 1], d.annulus.coords[3 * n + 2]);
+    for (size_t m = 0; m < d.nucleus.numNodes() && ids[n] == 0; ++m) {
+      const Vec3 b(d.nucleus.coords[3 * m], d.nucleus.coords[3 * m + 1],
+                   d.nucleus.coords[3 * m + 2]);
+      if ((a - b).norm() <= tol) ids[n] = d.nucleus.node_ids[m];
+    }
+    if (ids[n] == 0) ids[n] = ++next;
+  }
+  return ids;
+}
+
 void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& levels, Spec& spec) {
   if (levels.empty()) return;
   const std::string dir = opt.data_dir.string();
@@ -378,6 +397,12 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
   const double ms_dt = par("mass_scaling_dt");
   const bool one_point = count("one_point_elements") != 0;
   const bool split_sectors = count("annulus_solid_per_sector") != 0;
+  const bool bonded = count("bonded_interface") != 0;
+  if (bonded && interface_scale > 0)
+    throwInputError(model.loc("", "interface_penalty_scale"), "fe disc", "interface_penalty_scale",
+                    "must be 0 with bonded_interface = 1 (the nucleus and the annulus share their "
+                    "interface nodes: there is nothing to contact)",
+                    fmt::format("{}", interface_scale), "0");
 
   // --- nucleus: *MAT_VISCOELASTIC G(t) = Ginf + (G0 - Ginf) exp(-beta t), bulk K -> neo-Hookean
   // with mu = G0, kappa = K and one Prony term g = 1 - Ginf/G0, tau = 1/beta on the isochoric part
@@ -507,12 +532,25 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
       parts.push_back(
           {base + "_annulus", &d.annulus, &d.annulus_lower, &d.annulus_upper, d.annulus_axes});
     }
+    // bonded: the annulus parts take the nucleus's node ids on the interface (and ids after the
+    // nucleus's elsewhere), and share the nodes of the nucleus solid
+    const std::vector<long> annulus_id = bonded ? bondedAnnulusIds(d) : std::vector<long>{};
+    auto renumber = [&](std::vector<long> ids) {
+      if (bonded)
+        for (long& id : ids) id = annulus_id[static_cast<size_t>(id - 1)];
+      return ids;
+    };
     for (size_t pi = 0; pi < parts.size(); ++pi) {
       const int part = pi == 0 ? 0 : 1;
       SolidSpec s;
       s.name = parts[pi].name;
       s.loc = SourceLoc{plates.path(), 1, 1};
       s.mesh = *parts[pi].mesh;
+      if (bonded && part == 1) {
+        s.mesh.node_ids = renumber(s.mesh.node_ids);
+        s.nodes_of = parts[0].name;
+        s.nodes_of_loc = model.loc("", "bonded_interface");
+      }
       s.material = part == 0 ? nuc : ann;
       s.material_kind = part == 0 ? "neo_hookean" : "fibre_annulus";
       s.material_loc = part == 0 ? mat.loc("nucleus", "G0_short_time_shear_Pa") : la;
@@ -531,6 +569,7 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
         ns.solid = solid;
         ns.has_ids = true;
         ns.ids = face == 0 ? *parts[pi].lower : *parts[pi].upper;
+        if (part == 1) ns.ids = renumber(ns.ids);
         spec.node_sets.push_back(ns);
         TieSpec t;
         t.name = ns.name + "_tie";

@@ -10,9 +10,10 @@
 // joints. See docs/model/fe-discs.md.
 //
 // Per level `L` ("C4-C5") the builder adds: solids `disc_<L>_nucleus` and `disc_<L>_annulus`
-// (separate node sets: the engine has one material per solid and no shared nodes between
-// solids), node sets and ties of their endplate faces to the two vertebrae, a penalty contact of
-// the nucleus's lateral surface against the annulus (the bonded interface, compression part), and
+// (with `bonded_interface = 1` the annulus shares the nucleus's interface nodes: one mesh of two
+// materials, SolidSpec::nodes_of; else separate nodes, optionally a penalty contact of the
+// nucleus's lateral surface against the annulus), node sets and ties of their endplate faces to
+// the two vertebrae, and
 // (with `channels`) the channels disc_<L>_annulus_energy, disc_<L>_nucleus_energy (J) and
 // disc_<L>_von_mises_anterior / _posterior (Pa, annulus, mid-height outer ring).
 #include <string>
@@ -86,6 +87,11 @@ struct DiscSector {
   solids::MaterialAxes axes;
 };
 std::vector<DiscSector> annulusSectors(const DiscMesh& d);
+
+/// Node ids that bond the annulus to the nucleus (one mesh, two materials): per annulus node (in
+/// the order of `d.annulus.node_ids`, ids 1..n) the nucleus's id where the two meshes have a node
+/// at the same place (the interface), else a new id after the nucleus's largest.
+std::vector<long> bondedAnnulusIds(const DiscMesh& d);
 
 /// Small-strain shear and bulk moduli (Pa) of the LS-DYNA Hill foam
 /// W = sum_j C_j/b_j (l1^b_j + l2^b_j + l3^b_j - 3 + (J^(-n b_j) - 1)/n):

@@ -323,6 +323,8 @@ void readSolid(TableReader& r, Spec& spec) {
           ? solids::Hex8TimeStepRule::ElementBound
           : solids::Hex8TimeStepRule::LsDyna;
   s.velocity = r.optVec3("velocity").value_or(Vec3::Zero());
+  s.nodes_of_loc = r.has("nodes_of") ? r.locOf("nodes_of") : s.loc;
+  s.nodes_of = r.string("nodes_of", "");
   if (const toml::table* ms = r.table("mass_scaling")) {
     TableReader mr(*ms, r.ctx(), "solid", s.name);
     s.mass_scaling_loc = mr.loc();

@@ -33,6 +33,85 @@ std::vector<char> skinNodes(const solids::HexMesh& mesh) {
   return on;
 }
 
+// Shared nodes (`nodes_of`): the nodes of `part` join the node list of `root` (the first solid of
+// the chain); a node id both have must be at the same place (to 1e-9 of the part's size).
+void joinNodeList(solids::HexMesh& root, const std::string& root_name, const SolidSpec& part) {
+  const solids::HexMesh& pm = part.mesh;
+  std::unordered_map<long, size_t> index;
+  for (size_t n = 0; n < root.numNodes(); ++n) index.emplace(root.node_ids[n], n);
+  const double tol = 1e-9 * bboxDiagonal(pm);
+  for (size_t n = 0; n < pm.numNodes(); ++n) {
+    const Vec3 p = meshNode(pm, n);
+    auto it = index.find(pm.node_ids[n]);
+    if (it == index.end()) {
+      index.emplace(pm.node_ids[n], root.numNodes());
+      root.node_ids.push_back(pm.node_ids[n]);
+      root.coords.insert(root.coords.end(), {p(0), p(1), p(2)});
+      if (!root.node_locs.empty())
+        root.node_locs.push_back(n < pm.node_locs.size() ? pm.node_locs[n] : part.nodes_of_loc);
+      continue;
+    }
+    const Vec3 q = meshNode(root, it->second);
+    if ((p - q).norm() > tol)
+      throwInputError(
+          n < pm.node_locs.size() ? pm.node_locs[n] : part.nodes_of_loc, "solid", part.name,
+          fmt::format("node {} is at ({:.9g}, {:.9g}, {:.9g}) m, node {} of solid '{}' at ({:.9g}, "
+                      "{:.9g}, {:.9g}) m",
+                      pm.node_ids[n], p(0), p(1), p(2), pm.node_ids[n], root_name, q(0), q(1),
+                      q(2)),
+          {}, "shared nodes at the same coordinates");
+  }
+}
+
+// The mesh of a part on shared nodes rewritten onto its root's node list (ids, coordinates,
+// order; joinNodeList has put every node of the part there), connectivity mapped by node id.
+solids::HexMesh onSharedNodes(const solids::HexMesh& pm, const solids::HexMesh& root) {
+  std::unordered_map<long, int> index;
+  for (size_t n = 0; n < root.numNodes(); ++n) index.emplace(root.node_ids[n], static_cast<int>(n));
+  solids::HexMesh k = pm;
+  k.node_ids = root.node_ids;
+  k.coords = root.coords;
+  k.node_locs = root.node_locs;
+  for (auto& c : k.connectivity)
+    for (auto& v : c) v = index.at(pm.node_ids[static_cast<size_t>(v)]);
+  return k;
+}
+
+// Resolves `nodes_of`: each part's nodes join its root's node list, then every part's mesh is
+// rewritten onto that list. Returns per solid its root's index (-1: owns its nodes).
+std::vector<int> shareNodes(std::vector<SolidSpec>& solids) {
+  std::vector<int> root(solids.size(), -1);
+  std::unordered_map<std::string, int> seen;
+  for (size_t i = 0; i < solids.size(); ++i) {
+    const SolidSpec& s = solids[i];
+    if (!s.nodes_of.empty()) {
+      auto it = seen.find(s.nodes_of);
+      if (it == seen.end())
+        throwInputError(
+            s.nodes_of_loc, "solid", s.name,
+            fmt::format("nodes_of: solid '{}' is not defined before this one", s.nodes_of), {},
+            "the name of an earlier [[solid]]");
+      const int r = root[static_cast<size_t>(it->second)] >= 0
+                        ? root[static_cast<size_t>(it->second)]
+                        : it->second;
+      root[i] = r;
+      SolidSpec& owner = solids[static_cast<size_t>(r)];
+      if (owner.velocity != s.velocity)
+        throwInputError(s.loc, "solid", s.name,
+                        fmt::format("has another initial velocity than solid '{}' whose nodes it "
+                                    "shares",
+                                    owner.name),
+                        {}, "the same velocity (or none)");
+      joinNodeList(owner.mesh, owner.name, s);
+    }
+    seen.emplace(s.name, static_cast<int>(i));
+  }
+  for (size_t i = 0; i < solids.size(); ++i)
+    if (root[i] >= 0)
+      solids[i].mesh = onSharedNodes(solids[i].mesh, solids[static_cast<size_t>(root[i])].mesh);
+  return root;
+}
+
 // Per-element outputs of a block at its reference configuration (at rest, dt = 0).
 std::vector<solids::Hex8Output> referenceOutputs(
     const SolidSpec& s, const std::vector<solids::Hex8Reference>& ref,
@@ -53,13 +132,22 @@ std::vector<solids::Hex8Output> referenceOutputs(
   return out;
 }
 
-// Element step at rest under the slightest compression: with bulk viscosity the kernels' step
-// L / (Q + sqrt(Q^2 + c_dt^2)) takes Q = Cl c as soon as tr D < 0 (LS-DYNA's rule), a drop of
-// 4 % (nu = 0.3) from the step at rest. The initial step and the mass scaling use this bound,
-// so that the first compression of an element does not lower the run's step.
+// Wave speed (m/s) of an element at rest with its fibres (fibre_annulus) just stretched: the
+// tension-only fibres add nothing at rest but 8 k1 to rho0 c^2 at the first stretch (at rest a
+// family may count as stretched or not by round-off, hence the max).
+double restWaveSpeed(const solids::MaterialParams& mat, const solids::Hex8Output& o) {
+  return std::sqrt(std::max(o.wave_speed * o.wave_speed,
+                            (mat.wave_modulus0 + mat.fibre_wave_modulus0) / mat.density));
+}
+
+// Element step at rest under the slightest compression and the slightest fibre stretch: with
+// bulk viscosity the kernels' step L / (Q + sqrt(Q^2 + c_dt^2)) takes Q = Cl c as soon as
+// tr D < 0 (LS-DYNA's rule), a drop of 4 % (nu = 0.3) from the step at rest; engaged fibres raise
+// c (restWaveSpeed). The initial step and the mass scaling use this bound, so that the first
+// compression or stretch of an element does not lower the run's step.
 double compressionStep(const solids::Hex8Params& hp, const solids::MaterialParams& mat,
                        const solids::Hex8Output& o) {
-  return solids::hex8StableTimeStep(hp, o.char_length, o.wave_speed,
+  return solids::hex8StableTimeStep(hp, o.char_length, restWaveSpeed(mat, o),
                                     -std::numeric_limits<double>::min(), mat.bulk_wave_ratio);
 }
 
@@ -86,8 +174,9 @@ Spec expandSolids(const Spec& in, SolidPrep& prep) {
   prep.dt_factor.resize(ns);
   prep.mass.assign(ns, 0.0);
   prep.added_mass.assign(ns, 0.0);
+  const std::vector<int> root = shareNodes(out.solids);
   for (size_t i = 0; i < ns; ++i) {
-    const SolidSpec& s = in.solids[i];
+    const SolidSpec& s = out.solids[i];  // a part on shared nodes: its mesh on the owner's nodes
     if (s.name.empty()) throwInputError(s.loc, "solid", "", "has no name");
     if (!prep.solid_index.emplace(s.name, static_cast<int>(i)).second)
       throwInputError(s.loc, "solid", s.name, "name is used twice");
@@ -121,9 +210,9 @@ Spec expandSolids(const Spec& in, SolidPrep& prep) {
       fac.assign(ne, 1.0);
       for (size_t e = 0; e < ne; ++e) {
         // the wave modulus that makes the kernel's step formula read L / sqrt(modulus / rho0)
-        const double k = outs[e].char_length /
-                         (outs[e].wave_speed * compressionStep(s.params, s.material, outs[e]));
-        const double wave = s.material.density * outs[e].wave_speed * outs[e].wave_speed * k * k;
+        const double c = restWaveSpeed(s.material, outs[e]);
+        const double k = outs[e].char_length / (c * compressionStep(s.params, s.material, outs[e]));
+        const double wave = s.material.density * c * c * k * k;
         const double added = solids::hex8MassScalingAddedMass(
             outs[e].char_length, wave, ref[e].volume, s.material.density, target);
         if (added <= 0.0) continue;
@@ -134,6 +223,13 @@ Spec expandSolids(const Spec& in, SolidPrep& prep) {
           node_mass[static_cast<size_t>(mesh.connectivity[e][I])] +=
               added * ref[e].node_volume[I] / ref[e].volume;
       }
+    }
+    if (root[i] >= 0) {
+      // shared nodes: this part's mass joins the owner's nodes
+      const int base = prep.node_base[static_cast<size_t>(root[i])];
+      prep.node_base[i] = base;
+      for (size_t n = 0; n < nn; ++n) out.nodes[static_cast<size_t>(base) + n].mass += node_mass[n];
+      continue;
     }
     prep.node_base[i] = static_cast<int>(out.nodes.size());
     for (size_t n = 0; n < nn; ++n) {
@@ -168,7 +264,7 @@ Spec expandSolids(const Spec& in, SolidPrep& prep) {
     }
     auto& nodes = prep.set_nodes[k];
     for (size_t si : which) {
-      const solids::HexMesh& mesh = in.solids[si].mesh;
+      const solids::HexMesh& mesh = out.solids[si].mesh;
       const double tol = set.tolerance > 0 ? set.tolerance : 1e-6 * bboxDiagonal(mesh);
       std::vector<char> pick(mesh.numNodes(), set.has_ids ? 0 : 1);
       if (set.has_ids) {
@@ -178,7 +274,7 @@ Spec expandSolids(const Spec& in, SolidPrep& prep) {
           auto it = index.find(id);
           if (it == index.end())
             throwInputError(set.loc, "node set", set.name,
-                            fmt::format("solid '{}' has no node {}", in.solids[si].name, id));
+                            fmt::format("solid '{}' has no node {}", out.solids[si].name, id));
           pick[it->second] = 1;
         }
       }

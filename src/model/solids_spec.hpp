@@ -31,6 +31,11 @@ struct SolidSpec {
   std::optional<double> mass_scaling_dt;  // s: the time step the run should reach (see docs)
   SourceLoc mass_scaling_loc;
   Vec3 velocity = Vec3::Zero();  // m/s, initial velocity of every node
+  /// Shared nodes: the name of an earlier solid whose nodes this mesh's node ids refer to (same
+  /// ids at the same coordinates). The two solids are then parts of one mesh, of different
+  /// materials, joined node to node (LS-DYNA: two PIDs on one node set); empty: own nodes.
+  std::string nodes_of;
+  SourceLoc nodes_of_loc;
 };
 
 /// A named set of solid nodes: by ids (of one solid) and/or by geometric selectors on the

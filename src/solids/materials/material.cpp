@@ -388,6 +388,10 @@ void finalizeMaterial(MaterialParams& p, const SourceLoc& loc, std::string_view 
     }
   }
   p.wave_modulus0 = p.lambda0 + 2.0 * p.mu0;
+  // d2W/dI4^2 = k1 at I4 = 1+: each family adds 4 k1 to the wave modulus once in tension (the
+  // fibres carry no compression, so at rest they add nothing and the step would drop by
+  // sqrt(1 + 8 k1 / (lambda0 + 2 mu0)) at the first stretch)
+  p.fibre_wave_modulus0 = p.kind == MaterialKind::FibreAnnulus ? 8.0 * p.k1 : 0.0;
   p.bulk_wave_ratio = std::max(1.0, (3.0 * p.lambda0 + 2.0 * p.mu0) / p.wave_modulus0);
   if (!(p.wave_modulus0 > 0.0))
     throwInputError(loc, "material", material_name,

@@ -83,7 +83,10 @@ struct MaterialParams {
   double wave_modulus0 = 0.0;    // Pa, lambda0 + 2 mu0 (= rho0 c^2 at rest)
   double bulk_wave_ratio = 1.0;  // max(1, 3 K0 / (lambda0 + 2 mu0)): the element-bound time step
                                  // uses c^2 x this (see hex8.hpp, Hex8TimeStepRule)
-  std::uint32_t set_mask = 0;    // which declared parameters were set (bit = ParamId)
+  double fibre_wave_modulus0 = 0.0;  // Pa, fibre_annulus: 8 k1, what the two fibre families add
+                                     // to rho0 c^2 (laws.cpp) as soon as they are stretched: the
+                                     // rest step of the initial step and of mass scaling has it
+  std::uint32_t set_mask = 0;        // which declared parameters were set (bit = ParamId)
 };
 
 /// Material axes of an element in the REFERENCE configuration (fibre_annulus): fibres lie in the

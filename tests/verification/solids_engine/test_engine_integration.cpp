@@ -22,6 +22,8 @@
 namespace necksim::test {
 namespace {
 
+const char* kHead = "format_version = 1\n[simulation]\nend_time = 1.0\n";
+
 std::string errorOf(const std::string& toml) {
   try {
     modelFromToml(toml);
@@ -343,6 +345,70 @@ quantity = "time_step"
   EXPECT_EQ(j["dt_reductions"].get<int>(), r.dt_reductions);
 }
 
+// Tension-only fibres (fibre_annulus) add 8 k1 to rho0 c^2 at the first stretch; the initial
+// step (and mass scaling) include them, so a slow stretch keeps the run at its first step. Before
+// this the rest step ignored the fibres and the run's step fell 4-5 times at the first stretch
+// (the FE discs of the head-neck model, docs/model/fe-discs.md).
+TEST(SolidsEngineTimeStep, FibreStretchKeepsTheInitialStep) {
+  auto scenario = [](double k1) {
+    return fmt::format(R"(format_version = 1
+[simulation]
+end_time = 0.01
+output_interval = 5e-4
+[[curve]]
+name = "pull"
+points = [[0.0, 1.0], [0.01, 1.0]]
+[[solid]]
+name = "lamella"
+material = {{ type = "fibre_annulus", density = 1000.0, c10 = 3.6e4, c01 = 0.0, kappa = 3.4e5, k1 = {}, k2 = 9.0, fibre_angle = 0.9 }}
+material_axes = {{ axis1 = [1.0, 0.0, 0.0], axis2 = [0.0, 0.0, 1.0] }}
+[solid.box]
+nx = 2
+ny = 2
+nz = 2
+size = [0.01, 0.01, 0.01]
+[[node_set]]
+name = "floor"
+solid = "lamella"
+z = 0.0
+[[node_set]]
+name = "lid"
+solid = "lamella"
+z = 0.01
+[[motion]]
+target = "floor"
+z = "fixed"
+[[motion]]
+target = "lid"
+z = {{ velocity = "pull", scale = 0.01 }}   # 1 % axial stretch in 10 ms
+[[channel]]
+name = "dt"
+kind = "solid"
+solid = "lamella"
+quantity = "time_step"
+)",
+                       k1);
+  };
+  const double k1 = 1.0e6;
+  const Model m = modelFromToml(scenario(k1)), matrix_only = modelFromToml(scenario(0.0));
+  const auto& mat = m.solids.blocks[0].material;
+  // the rest step includes the engaged fibres: sqrt(1 + 8 k1 / (lambda0 + 2 mu0)) below the
+  // matrix's (bulk viscosity's linear term scales with c as well)
+  const double ratio = matrix_only.solids.blocks[0].dt0 / m.solids.blocks[0].dt0;
+  EXPECT_NEAR_REL(ratio, std::sqrt(1.0 + 8.0 * k1 / mat.wave_modulus0), 1e-6, 0.0);
+  const RunResult r = run(m);
+  ASSERT_TRUE(r.completed) << r.failure;
+  const auto& dt = channel(m, r, "dt");
+  double lowest = dt[1];
+  for (size_t k = 1; k < dt.size(); ++k) lowest = std::min(lowest, dt[k]);
+  std::printf(
+      "stretched lamella: rest step %.4g s (matrix only %.4g s), lowest element step %.4g "
+      "s, %d reductions\n",
+      m.solids.blocks[0].dt0, matrix_only.solids.blocks[0].dt0, lowest, r.dt_reductions);
+  EXPECT_GT(lowest, 0.98 * m.solids.blocks[0].dt0);
+  EXPECT_EQ(r.dt_reductions, 0);
+}
+
 TEST(SolidsEngineTimeStep, CollapsingElementIsNamedWhenTheRunStops) {
   // the lid of a one-element block is driven through the floor
   const std::string t = R"(format_version = 1
@@ -440,8 +506,123 @@ quantity = "von_mises"
   EXPECT_EQ(m.nodes.loc[solidNode(m, "bar", 1)].line, 3);  // node locations come from the deck
 }
 
+// --------------------------------------------------------------------------- shared nodes ----
+// A bar of two materials in series, one LS-DYNA deck with two parts: the second [[solid]] takes
+// the nodes of the first (nodes_of). Clamped at x = 0 and pulled at x = L by F, it comes to rest
+// at the series extension F (L1 / E1 + L2 / E2) / A (nu = 0: uniaxial stress, exact for the
+// hexahedra). Two solids without shared nodes would not carry the load across x = L1.
+TEST(SolidsEngineSharedNodes, TwoMaterialBarExtendsLikeSpringsInSeries) {
+  const double h = 0.01, le = 0.025;  // m: cross-section side, element length (4 along x)
+  std::string deck = "*KEYWORD\n*NODE\n";
+  auto nid = [](int i, int j, int k) { return 1 + i + 5 * (j + 2 * k); };
+  for (int k = 0; k <= 1; ++k)
+    for (int j = 0; j <= 1; ++j)
+      for (int i = 0; i <= 4; ++i)
+        deck += fmt::format("{:8d}{:16.6f}{:16.6f}{:16.6f}\n", nid(i, j, k), 1e3 * le * i,
+                            1e3 * h * j, 1e3 * h * k);
+  deck += "*ELEMENT_SOLID\n";
+  for (int i = 0; i < 4; ++i)
+    deck +=
+        fmt::format("{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}{:8d}\n", i + 1, i < 2 ? 1 : 2,
+                    nid(i, 0, 0), nid(i + 1, 0, 0), nid(i + 1, 1, 0), nid(i, 1, 0), nid(i, 0, 1),
+                    nid(i + 1, 0, 1), nid(i + 1, 1, 1), nid(i, 1, 1));
+  deck += "*END\n";
+  const std::string kfile = writeFile("two_part_bar_mm.k", deck);
+  const double E1 = 1.0e6, E2 = 3.0e6, F = 0.1;  // Pa, Pa, N
+  const std::string t = fmt::format(R"(format_version = 1
+[simulation]
+end_time = 0.6
+output_interval = 1e-3
+damping = 150.0
+[[curve]]
+name = "one"
+points = [[0.0, 1.0], [1.0, 1.0]]
+[[solid]]
+name = "soft"
+material = {{ type = "elastic", density = 1000.0, E = {}, nu = 0.0 }}
+mesh = {{ file = "{}", length_unit = "mm", part = 1 }}
+[[solid]]
+name = "stiff"
+nodes_of = "soft"
+material = {{ type = "elastic", density = 2000.0, E = {}, nu = 0.0 }}
+mesh = {{ file = "{}", length_unit = "mm", part = 2 }}
+[[node_set]]
+name = "clamp"
+solid = "soft"
+x = 0.0
+[[node_set]]
+name = "end"
+solid = "stiff"
+x = 0.1
+[[motion]]
+name = "clamp"
+target = "clamp"
+others = "fixed"
+[[load]]
+name = "pull"
+target = "end"
+x = {{ curve = "one", scale = {} }}
+distribution = "equal"
+[[channel]]
+name = "tip_dx"
+kind = "displacement"
+point = "soft.5"
+component = "x"
+[[channel]]
+name = "joint_dx"
+kind = "displacement"
+point = "soft.3"
+component = "x"
+)",
+                                    E1, kfile, E2, kfile, F);
+  const Model m = modelFromToml(t);
+  // one node list: 20 nodes, the 4 at x = L1 shared; each part's mass on them
+  EXPECT_EQ(m.nodes.size(), 20u);
+  ASSERT_EQ(m.solids.blocks.size(), 2u);
+  EXPECT_EQ(m.solids.blocks[0].node_base, m.solids.blocks[1].node_base);
+  const double V = 2 * le * h * h;
+  EXPECT_NEAR_REL(m.totalMass(), 1000.0 * V + 2000.0 * V, 1e-12, 0.0);
+  EXPECT_NEAR_REL(m.nodes.mass[solidNode(m, "soft", 3)], (1000.0 + 2000.0) * le * h * h / 8, 1e-12,
+                  0.0);
+  const RunResult r = run(m);
+  ASSERT_TRUE(r.completed) << r.failure;
+  const double A = h * h, L1 = 2 * le, L2 = 2 * le;
+  const double joint = F * L1 / (E1 * A), tip = joint + F * L2 / (E2 * A);
+  std::printf("two-material bar on shared nodes: joint %.6e m (series %.6e), tip %.6e m (%.6e)\n",
+              channel(m, r, "joint_dx").back(), joint, channel(m, r, "tip_dx").back(), tip);
+  EXPECT_NEAR_REL(channel(m, r, "joint_dx").back(), joint, 2e-3, 0.0);
+  EXPECT_NEAR_REL(channel(m, r, "tip_dx").back(), tip, 2e-3, 0.0);
+}
+
+TEST(SolidsEngineSharedNodes, ErrorsPointAtTheSharingSolid) {
+  const std::string first =
+      "[[solid]]\nname = \"a\"\nmaterial = { type = \"elastic\", density = 1.0, E = 1.0, nu = 0.3 "
+      "}\n[solid.box]\nsize = [1.0, 1.0, 1.0]\n";
+  auto second = [](const std::string& of, double x) {
+    return fmt::format(
+        "[[solid]]\nname = \"b\"\nnodes_of = \"{}\"\nmaterial = {{ type = \"elastic\", density = "
+        "1.0, E = 1.0, nu = 0.3 }}\nnodes = [[1, {}, 0.0, 0.0], [2, 1.0, 0.0, 0.0], [4, 1.0, 1.0, "
+        "0.0], [3, 0.0, 1.0, 0.0], [5, 0.0, 0.0, 1.0], [6, 1.0, 0.0, 1.0], [8, 1.0, 1.0, 1.0], "
+        "[7, 0.0, 1.0, 1.0]]\nelements = [[1, 1, 2, 4, 3, 5, 6, 8, 7]]\n",
+        of, x);
+  };
+  // the box's node ids: 1 + i + 2 (j + 2 k)
+  EXPECT_EQ(errorOf(std::string(kHead) + first + second("a", 0.0)), "(no error)");
+  auto e = errorOf(std::string(kHead) + first + second("c", 0.0));
+  EXPECT_NE(e.find("test.toml:11:12: error: solid 'b': nodes_of: solid 'c' is not defined before"),
+            std::string::npos)
+      << e;
+  e = errorOf(std::string(kHead) + second("a", 0.0) + first);
+  EXPECT_NE(e.find("solid 'b': nodes_of: solid 'a' is not defined before this one"),
+            std::string::npos)
+      << e;
+  e = errorOf(std::string(kHead) + first + second("a", 0.25));
+  EXPECT_NE(e.find("solid 'b': node 1 is at (0.25, 0, 0) m, node 1 of solid 'a' at (0, 0, 0) m"),
+            std::string::npos)
+      << e;
+}
+
 // ------------------------------------------------------------------------------ errors ----
-const char* kHead = "format_version = 1\n[simulation]\nend_time = 1.0\n";
 
 TEST(SolidsEngineErrors, PointAtTheInput) {
   // line 6 col 1: the material table's unknown parameter
