@@ -232,21 +232,20 @@ DiscMesh meshDisc(const DiscPlate& lower, const DiscPlate& upper, const DiscMesh
   return d;
 }
 
-std::vector<DiscSector> annulusSectors(const DiscMesh& d) {
+std::vector<DiscSector> annulusGroups(const DiscMesh& d, const std::vector<int>& group_of_sector,
+                                      int groups) {
   const solids::HexMesh& a = d.annulus;
-  int ns = 0;
-  for (int sct : d.annulus_sector) ns = std::max(ns, sct + 1);
-  std::vector<DiscSector> out(static_cast<size_t>(ns));
-  std::vector<std::vector<int>> local(static_cast<size_t>(ns), std::vector<int>(a.numNodes(), -1));
-  std::vector<Vec3> ax1(static_cast<size_t>(ns), Vec3::Zero()),
-      ax2(static_cast<size_t>(ns), Vec3::Zero());
+  const auto ng = static_cast<size_t>(groups);
+  std::vector<DiscSector> out(ng);
+  std::vector<std::vector<int>> local(ng, std::vector<int>(a.numNodes(), -1));
+  std::vector<Vec3> ax1(ng, Vec3::Zero()), ax2(ng, Vec3::Zero());
   for (size_t e = 0; e < a.numElements(); ++e) {
-    const auto sct = static_cast<size_t>(d.annulus_sector[e]);
-    solids::HexMesh& m = out[sct].mesh;
+    const auto grp = static_cast<size_t>(group_of_sector.at(static_cast<size_t>(d.annulus_sector[e])));
+    solids::HexMesh& m = out.at(grp).mesh;
     std::array<int, 8> c{};
     for (size_t k = 0; k < 8; ++k) {
       const auto g = static_cast<size_t>(a.connectivity[e][k]);
-      int& l = local[sct][g];
+      int& l = local[grp][g];
       if (l < 0) {
         l = static_cast<int>(m.node_ids.size());
         m.node_ids.push_back(a.node_ids[g]);
@@ -258,22 +257,41 @@ std::vector<DiscSector> annulusSectors(const DiscMesh& d) {
     m.element_ids.push_back(a.element_ids[e]);
     m.part_ids.push_back(a.part_ids[e]);
     m.connectivity.push_back(c);
-    ax1[sct] += d.annulus_axes[e].axis1;
-    ax2[sct] += d.annulus_axes[e].axis2;
+    out[grp].element_axes.push_back(d.annulus_axes[e]);
+    ax1[grp] += d.annulus_axes[e].axis1;
+    ax2[grp] += d.annulus_axes[e].axis2;
   }
-  auto pick = [&](const std::vector<long>& ids, size_t sct) {
+  auto pick = [&](const std::vector<long>& ids, size_t grp) {
     std::vector<long> r;
     for (long id : ids)
-      if (local[sct][static_cast<size_t>(id - 1)] >= 0) r.push_back(id);
+      if (local[grp][static_cast<size_t>(id - 1)] >= 0) r.push_back(id);
     return r;
   };
-  for (size_t sct = 0; sct < out.size(); ++sct) {
-    out[sct].lower = pick(d.annulus_lower, sct);
-    out[sct].upper = pick(d.annulus_upper, sct);
-    out[sct].axes = {ax1[sct].normalized(), ax2[sct].normalized()};
-    solids::validateHexMesh(out[sct].mesh, {});
+  for (size_t grp = 0; grp < ng; ++grp) {
+    if (out[grp].mesh.numElements() == 0) continue;
+    out[grp].lower = pick(d.annulus_lower, grp);
+    out[grp].upper = pick(d.annulus_upper, grp);
+    out[grp].axes = {ax1[grp].normalized(), ax2[grp].normalized()};
+    solids::validateHexMesh(out[grp].mesh, {});
   }
   return out;
+}
+
+std::vector<DiscSector> annulusSectors(const DiscMesh& d) {
+  int ns = 0;
+  for (int sct : d.annulus_sector) ns = std::max(ns, sct + 1);
+  std::vector<int> identity(static_cast<size_t>(ns));
+  for (int i = 0; i < ns; ++i) identity[static_cast<size_t>(i)] = i;
+  return annulusGroups(d, identity, ns);
+}
+
+int cervicalAnnulusRegion(int sector, int sectors, double vertical_from_deg,
+                          double deficient_from_deg) {
+  const double centre = (sector + 0.5) * 360.0 / sectors;
+  const double from_anterior = std::min(centre, 360.0 - centre);
+  if (from_anterior >= vertical_from_deg) return 1;
+  if (from_anterior >= deficient_from_deg) return 2;
+  return 0;
 }
 
 // --------------------------------------------------------------------------- materials -------
@@ -398,6 +416,19 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
   const bool one_point = count("one_point_elements") != 0;
   const bool split_sectors = count("annulus_solid_per_sector") != 0;
   const bool bonded = count("bonded_interface") != 0;
+  const bool cervical = count("cervical_annulus") != 0;
+  const double vertical_from_deg = par("posterior_vertical_from_deg"),
+               deficient_from_deg = par("posterolateral_deficient_from_deg");
+  if (cervical && !(deficient_from_deg > 0 && deficient_from_deg <= vertical_from_deg &&
+                    vertical_from_deg <= 180))
+    throwInputError(model.loc("", "posterolateral_deficient_from_deg"), "fe disc",
+                    "posterolateral_deficient_from_deg",
+                    "must lie in (0, posterior_vertical_from_deg], and that in [it, 180] deg",
+                    fmt::format("{} and {}", deficient_from_deg, vertical_from_deg),
+                    "0 < deficient <= vertical <= 180");
+  if (cervical && split_sectors)
+    throwInputError(model.loc("", "annulus_solid_per_sector"), "fe disc",
+                    "annulus_solid_per_sector", "must be 0 with cervical_annulus = 1", "1", "0");
   if (bonded && interface_scale > 0)
     throwInputError(model.loc("", "interface_penalty_scale"), "fe disc", "interface_penalty_scale",
                     "must be 0 with bonded_interface = 1 (the nucleus and the annulus share their "
@@ -501,6 +532,14 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
     // BETA from the disc's vertical (docs/model/mechanics.md); fibre_annulus measures from axis 1
     solids::setMaterialParameter(ann, "fibre_angle", (90.0 - beta) * kRadPerDeg, la, "annulus");
     solids::finalizeMaterial(ann, la, "annulus");
+    // cervical annulus regions: the same sheets turned vertical (both families along the disc
+    // axis) posteriorly; posterolaterally the matrix alone
+    solids::MaterialParams ann_vertical = ann, ann_matrix = ann;
+    solids::setMaterialParameter(ann_vertical, "fibre_angle", 0.5 * std::numbers::pi, la,
+                                 "annulus (posterior)");
+    solids::finalizeMaterial(ann_vertical, la, "annulus (posterior)");
+    solids::setMaterialParameter(ann_matrix, "k1", 0.0, la, "annulus (posterolateral)");
+    solids::finalizeMaterial(ann_matrix, la, "annulus (posterolateral)");
 
     solids::Hex8Params hp;
     hp.formulation =
@@ -513,24 +552,43 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
       const std::vector<long>* lower;
       const std::vector<long>* upper;
       std::vector<solids::MaterialAxes> axes;
+      const solids::MaterialParams* material;
     };
     std::vector<Part> parts{
-        {base + "_nucleus", &d.nucleus, &d.nucleus_lower, &d.nucleus_upper, {}}};
-    const std::vector<DiscSector> sectors =
-        split_sectors ? annulusSectors(d) : std::vector<DiscSector>{};
+        {base + "_nucleus", &d.nucleus, &d.nucleus_lower, &d.nucleus_upper, {}, &nuc}};
+    std::vector<DiscSector> sectors;
     std::string anterior_solid = base + "_annulus", posterior_solid = base + "_annulus";
-    if (split_sectors) {
+    if (cervical) {
+      // Mercer & Bogduk 1999: oblique crescent (anterior, lateral), posterior vertical fibres,
+      // posterolateral without fibres; one solid per region, each element keeping its axes
+      const int n = 4 * mo.core;
+      std::vector<int> region(static_cast<size_t>(n));
+      for (int i = 0; i < n; ++i)
+        region[static_cast<size_t>(i)] =
+            cervicalAnnulusRegion(i, n, vertical_from_deg, deficient_from_deg);
+      sectors = annulusGroups(d, region, 3);
+      const char* suffix[3] = {"_annulus", "_annulus_posterior", "_annulus_posterolateral"};
+      const solids::MaterialParams* material[3] = {&ann, &ann_vertical, &ann_matrix};
+      for (size_t g = 0; g < 3; ++g)
+        if (sectors[g].mesh.numElements() > 0)
+          parts.push_back({base + suffix[g], &sectors[g].mesh, &sectors[g].lower,
+                           &sectors[g].upper, sectors[g].element_axes, material[g]});
+      posterior_solid =
+          base + suffix[region[static_cast<size_t>(2 * mo.core)]];  // the posterior element's
+    } else if (split_sectors) {
+      sectors = annulusSectors(d);
       for (size_t i = 0; i < sectors.size(); ++i)
         parts.push_back({fmt::format("{}_annulus_s{}", base, i),
                          &sectors[i].mesh,
                          &sectors[i].lower,
                          &sectors[i].upper,
-                         {sectors[i].axes}});
+                         {sectors[i].axes},
+                         &ann});
       anterior_solid = base + "_annulus_s0";
       posterior_solid = fmt::format("{}_annulus_s{}", base, 2 * mo.core);
     } else {
-      parts.push_back(
-          {base + "_annulus", &d.annulus, &d.annulus_lower, &d.annulus_upper, d.annulus_axes});
+      parts.push_back({base + "_annulus", &d.annulus, &d.annulus_lower, &d.annulus_upper,
+                       d.annulus_axes, &ann});
     }
     // bonded: the annulus parts take the nucleus's node ids on the interface (and ids after the
     // nucleus's elsewhere), and share the nodes of the nucleus solid
@@ -551,7 +609,7 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
         s.nodes_of = parts[0].name;
         s.nodes_of_loc = model.loc("", "bonded_interface");
       }
-      s.material = part == 0 ? nuc : ann;
+      s.material = *parts[pi].material;
       s.material_kind = part == 0 ? "neo_hookean" : "fibre_annulus";
       s.material_loc = part == 0 ? mat.loc("nucleus", "G0_short_time_shear_Pa") : la;
       s.params = hp;

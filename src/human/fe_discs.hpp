@@ -84,9 +84,25 @@ DiscMesh meshDisc(const DiscPlate& lower, const DiscPlate& upper, const DiscMesh
 struct DiscSector {
   solids::HexMesh mesh;
   std::vector<long> lower, upper;
-  solids::MaterialAxes axes;
+  solids::MaterialAxes axes;                        // mean of its elements' axes
+  std::vector<solids::MaterialAxes> element_axes;  // per element, as in DiscMesh::annulus_axes
 };
 std::vector<DiscSector> annulusSectors(const DiscMesh& d);
+
+/// The annulus split into `groups` meshes by angular sector: element e goes to group
+/// group_of_sector[annulus_sector[e]] (node and element ids of the annulus kept).
+std::vector<DiscSector> annulusGroups(const DiscMesh& d, const std::vector<int>& group_of_sector,
+                                      int groups);
+
+/// Region of the cervical annulus (Mercer & Bogduk 1999, Spine 24:619: a crescent of oblique
+/// fibres thick anteriorly, tapering laterally towards the uncinate processes, deficient
+/// posterolaterally, and posteriorly only a thin layer of paramedian vertical fibres) of the
+/// angular sector `sector` of `sectors` (sector i spans [i, i + 1) x 360 / sectors deg from
+/// anterior): by the angle of its centre from anterior, folded to [0, 180] deg: 1 (posterior,
+/// vertical fibres) from `vertical_from_deg`, 2 (posterolateral, no fibres) from
+/// `deficient_from_deg` up to that, else 0 (oblique fibres).
+int cervicalAnnulusRegion(int sector, int sectors, double vertical_from_deg,
+                          double deficient_from_deg);
 
 /// Node ids that bond the annulus to the nucleus (one mesh, two materials): per annulus node (in
 /// the order of `d.annulus.node_ids`, ids 1..n) the nucleus's id where the two meshes have a node
