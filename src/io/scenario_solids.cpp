@@ -125,30 +125,41 @@ void readMaterial(TableReader& sr, SolidSpec& s) {
   if (!t)
     throwInputError(s.loc, "solid", s.name, "missing required table 'material'", {},
                     "material = { type = \"elastic\" | \"neo_hookean\" | \"mooney_rivlin\" | "
-                    "\"fibre_annulus\", ... }");
+                    "\"fibre_annulus\" | \"hill_foam\", ... }");
   TableReader r(*t, sr.ctx(), "material", s.name);
   s.material_loc = r.loc();
   s.material_kind = r.string("type");
   solids::MaterialParams p;
   p.kind = solids::parseMaterialKind(s.material_kind, r.locOf("type"));
-  std::vector<double> g, tau;
-  SourceLoc prony_loc = r.loc();
+  std::vector<double> g, tau, foam_C, foam_b;
+  SourceLoc prony_loc = r.loc(), foam_loc = r.loc();
   for (const auto& [k, v] : *t) {
     const std::string key(k.str());
     if (key == "type") continue;
     const SourceLoc loc = r.ctx().locOf(v);
     const solids::ParamDecl* d = solids::findMaterialParameter(p.kind, key);
-    if (d && d->per_prony_term) {
-      (key == "prony_g" ? g : tau) = r.numbers(key);
-      prony_loc = loc;
+    if (d && d->per_term) {
+      const bool is_foam = d->id == solids::ParamId::FoamC || d->id == solids::ParamId::FoamB;
+      std::vector<double>& dst = d->id == solids::ParamId::PronyG     ? g
+                                 : d->id == solids::ParamId::PronyTau ? tau
+                                 : d->id == solids::ParamId::FoamC    ? foam_C
+                                                                      : foam_b;
+      dst = r.numbers(key);
+      (is_foam ? foam_loc : prony_loc) = loc;
       continue;
     }
+    if (!d && p.kind == solids::MaterialKind::HillFoam && (key == "prony_g" || key == "prony_tau"))
+      throwInputError(loc, "material", s.name, "type hill_foam has no viscoelastic (Prony) option",
+                      key, "no prony_g, prony_tau with a Hill foam");
     r.node(key);  // consumed; an unknown name is reported by setMaterialParameter with the list
     if (!v.is_integer() && !v.is_floating_point())
       throwInputError(loc, "material", s.name, fmt::format("'{}' must be a number", key),
                       tomlValueStr(v), d ? std::string(d->si_unit) : std::string());
     solids::setMaterialParameter(p, key, asNumber(r, v, key), loc, s.name);
   }
+  // foam first: a Prony series given with a foam matrix is then reported at the Prony arrays
+  if (!foam_C.empty() || !foam_b.empty())
+    solids::setFoamSeries(p, foam_C, foam_b, foam_loc, s.name);
   if (!g.empty() || !tau.empty()) solids::setPronySeries(p, g, tau, prony_loc, s.name);
   r.finish();
   solids::finalizeMaterial(p, s.material_loc, s.name);

@@ -88,6 +88,12 @@ struct ElasticLaw {
     stressElastic(p, F, s);
   }
 };
+struct HillFoamLaw {
+  static void eval(const MaterialParams& p, const Mat3& F, const MaterialAxes* axes, double,
+                   double*, StressPoint& s) {
+    stressHillFoam(p, F, axes, s);
+  }
+};
 struct DecoupledLaw {
   static void eval(const MaterialParams& p, const Mat3& F, const MaterialAxes* axes, double dt,
                    double* h, StressPoint& s) {
@@ -416,6 +422,8 @@ void hex8InternalForces(const Hex8Params& hp, const MaterialParams& mat, const H
                         const MaterialAxes* axes, double dt, double* history, Hex8Output& out) {
   if (mat.kind == MaterialKind::Elastic)
     dispatchFormulation<ElasticLaw>(hp, mat, ref, gauss, x, v, axes, dt, history, out);
+  else if (mat.kind == MaterialKind::HillFoam || mat.n_foam > 0)
+    dispatchFormulation<HillFoamLaw>(hp, mat, ref, gauss, x, v, axes, dt, history, out);
   else
     dispatchFormulation<DecoupledLaw>(hp, mat, ref, gauss, x, v, axes, dt, history, out);
 }
@@ -434,6 +442,8 @@ void hex8BlockInternalForces(const Hex8Block& block, const double* x, const doub
                              std::span<Hex8Output> per_element) {
   if (block.material->kind == MaterialKind::Elastic)
     blockLoop<ElasticLaw>(block, x, v, dt, history, f, totals, per_element);
+  else if (block.material->kind == MaterialKind::HillFoam || block.material->n_foam > 0)
+    blockLoop<HillFoamLaw>(block, x, v, dt, history, f, totals, per_element);
   else
     blockLoop<DecoupledLaw>(block, x, v, dt, history, f, totals, per_element);
 }

@@ -193,3 +193,58 @@ TEST(InputErrors, ThreeCollinearPointsCannotDriveARotation) {
                   "{site=\"c\"}]\n",
               {20, 1, {"collinear"}});
 }
+
+// ------------------------------------------------------------------ Hill foam material ----
+namespace {
+std::string foamSolid(const std::string& material) {
+  return kHead + "[[solid]]\nname = \"disc\"\nmaterial = { " + material +
+         " }\n[solid.box]\nsize = [1.0, 1.0, 1.0]\n";
+}
+}  // namespace
+
+TEST(InputErrors, FibreAnnulusWithBothMatricesPointsAtTheMaterial) {
+  expectError(foamSolid("type = \"fibre_annulus\", density = 1100.0, c10 = 1.0e5, kappa = 5.0e6, "
+                        "k1 = 1.0e6, k2 = 2.0, fibre_angle = 0.5, foam_n = 2.0, foam_C = [1.0e5], "
+                        "foam_b = [2.0]"),
+              {6,
+               12,
+               {"material 'disc'",
+                "either the Mooney-Rivlin matrix (c10, c01, kappa) or the Hill "
+                "foam matrix (foam_n, foam_C, foam_b), not both",
+                "got c10, kappa with foam_C, foam_b"}});
+}
+
+TEST(InputErrors, HillFoamZeroExponentPointsAtTheArray) {
+  expectError(foamSolid("type = \"hill_foam\", density = 1100.0, foam_n = 2.0, foam_C = [1.0e5, "
+                        "2.0e5], foam_b = [2.0, 0.0]"),
+              {6, 100, {"material 'disc'", "foam_b[1] must be finite and nonzero", "got 0"}});
+}
+
+TEST(InputErrors, HillFoamArraysOfDifferentLength) {
+  expectError(foamSolid("type = \"hill_foam\", density = 1100.0, foam_n = 2.0, foam_C = [1.0e5, "
+                        "2.0e5], foam_b = [2.0]"),
+              {6, 100, {"foam_C and foam_b differ in length", "got 2 and 1"}});
+}
+
+TEST(InputErrors, HillFoamWithoutPositiveInitialShearModulus) {
+  expectError(foamSolid("type = \"hill_foam\", density = 1100.0, foam_n = 2.0, foam_C = [1.0e5, "
+                        "3.0e5], foam_b = [2.0, -1.0]"),
+              {6, 100, {"sum of foam_C[j] foam_b[j]", "must be positive", "-100000 Pa"}});
+}
+
+TEST(InputErrors, HillFoamHasNoPronySeries) {
+  expectError(foamSolid("type = \"hill_foam\", density = 1100.0, foam_n = 2.0, foam_C = [1.0e5], "
+                        "foam_b = [2.0], prony_g = [0.2], prony_tau = [0.01]"),
+              {6, 110, {"material 'disc'", "type hill_foam has no viscoelastic (Prony) option"}});
+  expectError(
+      foamSolid("type = \"fibre_annulus\", density = 1100.0, k1 = 1.0e6, k2 = 2.0, fibre_angle = "
+                "0.5, foam_n = 2.0, foam_C = [1.0e5], foam_b = [2.0], prony_g = [0.2], prony_tau "
+                "= [0.01]"),
+      {6, 174, {"a Hill foam matrix has no viscoelastic (Prony) option"}});
+}
+
+TEST(InputErrors, HillFoamUnknownKeyListsTheFoamKeys) {
+  expectError(foamSolid("type = \"hill_foam\", density = 1100.0, foam_n = 2.0, foam_C = [1.0e5], "
+                        "foam_b = [2.0], kappa = 1.0e6"),
+              {6, 108, {"unknown parameter 'kappa' for type hill_foam", "density, foam_n"}});
+}

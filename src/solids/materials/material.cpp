@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -163,11 +164,111 @@ constexpr ParamDecl kPronyTau{ParamId::PronyTau,
                               true,
                               "Prony relaxation times tau_i"};
 
+// Hill foam (hill_foam: required; fibre_annulus: the optional foam matrix, instead of c10, c01,
+// kappa).
+constexpr ParamDecl kFoamN{ParamId::FoamN,
+                           "foam_n",
+                           Quantity::Dimensionless,
+                           "-",
+                           0.0,
+                           kInf,
+                           true,
+                           true,
+                           true,
+                           false,
+                           "Hill foam n of the volumetric term (J^(-n b_j) - 1)/n; small-strain "
+                           "Poisson's ratio n/(1 + 2 n)"};
+constexpr ParamDecl kFoamC{ParamId::FoamC,
+                           "foam_C",
+                           Quantity::Pressure,
+                           "Pa",
+                           -kInf,
+                           kInf,
+                           true,
+                           true,
+                           true,
+                           true,
+                           "Hill foam C_j of W = sum_j C_j/b_j (lambda_1^b_j + lambda_2^b_j + "
+                           "lambda_3^b_j - 3 + (J^(-n b_j) - 1)/n), 1 to 6 terms, sum C_j b_j > 0"};
+constexpr ParamDecl kFoamB{ParamId::FoamB,
+                           "foam_b",
+                           Quantity::Dimensionless,
+                           "-",
+                           -kInf,
+                           kInf,
+                           true,
+                           true,
+                           true,
+                           true,
+                           "Hill foam exponents b_j, nonzero, one per foam_C"};
+constexpr ParamDecl kFoamNMatrix{ParamId::FoamN,
+                                 "foam_n",
+                                 Quantity::Dimensionless,
+                                 "-",
+                                 0.0,
+                                 kInf,
+                                 true,
+                                 true,
+                                 false,
+                                 false,
+                                 "Hill foam matrix n (with foam_C, foam_b instead of c10, c01, "
+                                 "kappa; see hill_foam)"};
+constexpr ParamDecl kFoamCMatrix{ParamId::FoamC,
+                                 "foam_C",
+                                 Quantity::Pressure,
+                                 "Pa",
+                                 -kInf,
+                                 kInf,
+                                 true,
+                                 true,
+                                 false,
+                                 true,
+                                 "Hill foam matrix C_j (see hill_foam)"};
+constexpr ParamDecl kFoamBMatrix{ParamId::FoamB,
+                                 "foam_b",
+                                 Quantity::Dimensionless,
+                                 "-",
+                                 -kInf,
+                                 kInf,
+                                 true,
+                                 true,
+                                 false,
+                                 true,
+                                 "Hill foam matrix exponents b_j (see hill_foam)"};
+// fibre_annulus: the Mooney-Rivlin matrix keys are required unless the foam matrix is given
+// (finalizeMaterial checks that exactly one of the two is).
+constexpr ParamDecl kC10Matrix{ParamId::C10,
+                               "c10",
+                               Quantity::Pressure,
+                               "Pa",
+                               -kInf,
+                               kInf,
+                               true,
+                               true,
+                               false,
+                               false,
+                               "matrix Mooney-Rivlin c10 of W = c10 (I1bar - 3) + c01 (I2bar - 3), "
+                               "2 (c10 + c01) > 0; required unless the foam matrix is given"};
+constexpr ParamDecl kBulkMatrix{ParamId::Bulk,
+                                "kappa",
+                                Quantity::Pressure,
+                                "Pa",
+                                0.0,
+                                kInf,
+                                true,
+                                true,
+                                false,
+                                false,
+                                "matrix bulk modulus kappa of U = kappa/2 (J - 1)^2; required "
+                                "unless the foam matrix is given"};
+
 constexpr std::array kElasticTable{kDensity, kYoungs, kPoisson};
 constexpr std::array kNeoHookeanTable{kDensity, kShear, kBulk, kPronyG, kPronyTau};
 constexpr std::array kMooneyRivlinTable{kDensity, kC10, kC01, kBulk, kPronyG, kPronyTau};
-constexpr std::array kFibreTable{kDensity, kC10,   kC01Optional, kBulk,    kK1,
-                                 kK2,      kAngle, kPronyG,      kPronyTau};
+constexpr std::array kFibreTable{kDensity,  kC10Matrix,   kC01Optional, kBulkMatrix,
+                                 kK1,       kK2,          kAngle,       kPronyG,
+                                 kPronyTau, kFoamNMatrix, kFoamCMatrix, kFoamBMatrix};
+constexpr std::array kHillFoamTable{kDensity, kFoamN, kFoamC, kFoamB};
 
 double& slot(MaterialParams& p, ParamId id) {
   switch (id) {
@@ -195,6 +296,12 @@ double& slot(MaterialParams& p, ParamId id) {
       return p.prony_g[0];
     case ParamId::PronyTau:
       return p.prony_tau[0];
+    case ParamId::FoamN:
+      return p.foam_n;
+    case ParamId::FoamC:
+      return p.foam_C[0];
+    case ParamId::FoamB:
+      return p.foam_b[0];
   }
   return p.density;  // unreachable
 }
@@ -219,7 +326,45 @@ bool inRange(const ParamDecl& d, double v) {
 }
 
 bool hasViscoelasticity(MaterialKind k) {
-  return k != MaterialKind::Elastic;
+  return k != MaterialKind::Elastic && k != MaterialKind::HillFoam;
+}
+
+bool takesFoam(MaterialKind k) {
+  return k == MaterialKind::HillFoam || k == MaterialKind::FibreAnnulus;
+}
+
+bool given(const MaterialParams& p, ParamId id, double v) {
+  return (p.set_mask & bit(id)) != 0 || v != 0.0;
+}
+
+// The foam series checks shared by setFoamSeries (scenario input) and finalizeMaterial (fields set
+// in code): 1..kMaxFoamTerms terms, finite C_j, finite nonzero b_j, sum C_j b_j > 0.
+void checkFoamSeries(std::span<const double> C, std::span<const double> b, const SourceLoc& loc,
+                     std::string_view material_name) {
+  if (C.size() != b.size())
+    throwInputError(loc, "material", material_name, "foam_C and foam_b differ in length",
+                    fmt::format("{} and {}", C.size(), b.size()), "one b_j per C_j");
+  if (C.empty())
+    throwInputError(loc, "material", material_name, "the Hill foam needs at least one term", "0",
+                    fmt::format("1 to {} values in foam_C and foam_b", kMaxFoamTerms));
+  if (C.size() > static_cast<size_t>(kMaxFoamTerms))
+    throwInputError(loc, "material", material_name, "too many Hill foam terms",
+                    fmt::format("{}", C.size()), fmt::format("at most {}", kMaxFoamTerms));
+  double sum = 0.0;
+  for (size_t j = 0; j < C.size(); ++j) {
+    if (!std::isfinite(C[j]))
+      throwInputError(loc, "material", material_name, fmt::format("foam_C[{}] is not finite", j),
+                      fmt::format("{:g} Pa", C[j]), "a finite stress");
+    if (!std::isfinite(b[j]) || b[j] == 0.0)
+      throwInputError(loc, "material", material_name,
+                      fmt::format("foam_b[{}] must be finite and nonzero", j),
+                      fmt::format("{:g}", b[j]), "b_j != 0");
+    sum += C[j] * b[j];
+  }
+  if (!(sum > 0.0))
+    throwInputError(loc, "material", material_name,
+                    "sum of foam_C[j] foam_b[j] (twice the initial shear modulus) must be positive",
+                    fmt::format("{:g} Pa", sum), "> 0");
 }
 
 }  // namespace
@@ -234,16 +379,18 @@ std::string_view materialKindName(MaterialKind kind) {
       return "mooney_rivlin";
     case MaterialKind::FibreAnnulus:
       return "fibre_annulus";
+    case MaterialKind::HillFoam:
+      return "hill_foam";
   }
   return "?";
 }
 
 MaterialKind parseMaterialKind(std::string_view name, const SourceLoc& loc) {
   for (auto k : {MaterialKind::Elastic, MaterialKind::NeoHookean, MaterialKind::MooneyRivlin,
-                 MaterialKind::FibreAnnulus})
+                 MaterialKind::FibreAnnulus, MaterialKind::HillFoam})
     if (name == materialKindName(k)) return k;
   throwInputError(loc, "material type", name, "is not known", fmt::format("'{}'", name),
-                  "one of elastic, neo_hookean, mooney_rivlin, fibre_annulus");
+                  "one of elastic, neo_hookean, mooney_rivlin, fibre_annulus, hill_foam");
 }
 
 std::span<const ParamDecl> materialParameterTable(MaterialKind kind) {
@@ -256,6 +403,8 @@ std::span<const ParamDecl> materialParameterTable(MaterialKind kind) {
       return kMooneyRivlinTable;
     case MaterialKind::FibreAnnulus:
       return kFibreTable;
+    case MaterialKind::HillFoam:
+      return kHillFoamTable;
   }
   return {};
 }
@@ -272,7 +421,7 @@ void setMaterialParameter(MaterialParams& p, std::string_view name, double value
   if (!d) {
     std::string known;
     for (const auto& e : materialParameterTable(p.kind)) {
-      if (e.per_prony_term) continue;
+      if (e.per_term) continue;
       known += known.empty() ? "" : ", ";
       known += e.name;
     }
@@ -281,10 +430,12 @@ void setMaterialParameter(MaterialParams& p, std::string_view name, double value
         fmt::format("unknown parameter '{}' for type {}", name, materialKindName(p.kind)), "",
         "one of " + known);
   }
-  if (d->per_prony_term)
+  if (d->per_term)
     throwInputError(
         loc, "material", material_name,
-        fmt::format("'{}' is a per-term array; give prony_g and prony_tau as lists", name));
+        fmt::format("'{}' is a per-term array; give {} as lists", name,
+                    d->id == ParamId::FoamC || d->id == ParamId::FoamB ? "foam_C and foam_b"
+                                                                       : "prony_g and prony_tau"));
   if (!inRange(*d, value))
     throwInputError(loc, "material", material_name,
                     fmt::format("parameter '{}' ({}) out of range", name, d->description),
@@ -300,6 +451,10 @@ void setPronySeries(MaterialParams& p, std::span<const double> g, std::span<cons
         loc, "material", material_name,
         fmt::format("type {} has no viscoelastic (Prony) option", materialKindName(p.kind)), "",
         "neo_hookean, mooney_rivlin or fibre_annulus");
+  if (p.n_foam > 0 && !g.empty())
+    throwInputError(loc, "material", material_name,
+                    "a Hill foam matrix has no viscoelastic (Prony) option", "prony_g, prony_tau",
+                    "no Prony series with foam_n, foam_C, foam_b");
   if (g.size() != tau.size())
     throwInputError(loc, "material", material_name, "prony_g and prony_tau differ in length",
                     fmt::format("{} and {}", g.size(), tau.size()), "the same number of terms");
@@ -330,10 +485,31 @@ void setPronySeries(MaterialParams& p, std::span<const double> g, std::span<cons
   if (!g.empty()) p.set_mask |= bit(ParamId::PronyG) | bit(ParamId::PronyTau);
 }
 
+void setFoamSeries(MaterialParams& p, std::span<const double> C, std::span<const double> b,
+                   const SourceLoc& loc, std::string_view material_name) {
+  if (!takesFoam(p.kind))
+    throwInputError(loc, "material", material_name,
+                    fmt::format("type {} has no Hill foam terms", materialKindName(p.kind)), "",
+                    "hill_foam or fibre_annulus");
+  if (p.n_prony > 0)
+    throwInputError(loc, "material", material_name,
+                    "a Hill foam matrix has no viscoelastic (Prony) option", "prony_g, prony_tau",
+                    "no Prony series with foam_n, foam_C, foam_b");
+  checkFoamSeries(C, b, loc, material_name);
+  p.n_foam = static_cast<int>(C.size());
+  p.foam_C.fill(0.0);
+  p.foam_b.fill(0.0);
+  for (size_t j = 0; j < C.size(); ++j) {
+    p.foam_C[j] = C[j];
+    p.foam_b[j] = b[j];
+  }
+  p.set_mask |= bit(ParamId::FoamC) | bit(ParamId::FoamB);
+}
+
 void finalizeMaterial(MaterialParams& p, const SourceLoc& loc, std::string_view material_name) {
   // Every declared scalar must be in range whether it came through setMaterialParameter or code.
   for (const auto& d : materialParameterTable(p.kind)) {
-    if (d.per_prony_term) continue;
+    if (d.per_term) continue;
     const bool was_set = (p.set_mask & bit(d.id)) != 0;
     const double v = slot(p, d.id);
     if (d.required && !was_set && v == 0.0)
@@ -350,8 +526,12 @@ void finalizeMaterial(MaterialParams& p, const SourceLoc& loc, std::string_view 
     throwInputError(loc, "material", material_name, "invalid number of Prony terms",
                     fmt::format("{}", p.n_prony), fmt::format("0..{}", kMaxPronyTerms));
   if (p.n_prony > 0) {
-    if (!hasViscoelasticity(p.kind))
+    if (p.kind == MaterialKind::Elastic)
       throwInputError(loc, "material", material_name, "elastic material cannot have Prony terms");
+    if (!hasViscoelasticity(p.kind))
+      throwInputError(
+          loc, "material", material_name,
+          fmt::format("type {} has no viscoelastic (Prony) option", materialKindName(p.kind)));
     double sum = 0.0;
     for (int i = 0; i < p.n_prony; ++i) {
       const auto k = static_cast<size_t>(i);
@@ -366,6 +546,60 @@ void finalizeMaterial(MaterialParams& p, const SourceLoc& loc, std::string_view 
       throwInputError(loc, "material", material_name, "sum of prony_g must stay below 1",
                       fmt::format("{:g}", sum), "< 1");
   }
+  // Hill foam series: hill_foam needs it, fibre_annulus may have it as its matrix.
+  if (p.n_foam < 0 || p.n_foam > kMaxFoamTerms)
+    throwInputError(loc, "material", material_name, "invalid number of Hill foam terms",
+                    fmt::format("{}", p.n_foam), fmt::format("0..{}", kMaxFoamTerms));
+  if (p.n_foam > 0 && !takesFoam(p.kind))
+    throwInputError(loc, "material", material_name,
+                    fmt::format("type {} has no Hill foam terms", materialKindName(p.kind)), "",
+                    "hill_foam or fibre_annulus");
+  if (p.kind == MaterialKind::HillFoam && p.n_foam == 0)
+    throwInputError(loc, "material", material_name,
+                    "missing parameters 'foam_C' and 'foam_b' (Hill foam series) for type "
+                    "hill_foam",
+                    "", fmt::format("1 to {} terms", kMaxFoamTerms));
+  const bool foam = p.n_foam > 0;
+  if (foam) {
+    const auto n = static_cast<size_t>(p.n_foam);
+    checkFoamSeries(std::span<const double>(p.foam_C.data(), n),
+                    std::span<const double>(p.foam_b.data(), n), loc, material_name);
+    if (p.n_prony > 0)
+      throwInputError(loc, "material", material_name,
+                      "a Hill foam matrix has no viscoelastic (Prony) option", "prony_g, prony_tau",
+                      "no Prony series with foam_n, foam_C, foam_b");
+  }
+  if (p.kind == MaterialKind::FibreAnnulus) {
+    if (foam) {
+      std::string both;
+      for (const auto& [id, v, key] :
+           {std::tuple{ParamId::C10, p.c10, "c10"}, std::tuple{ParamId::C01, p.c01, "c01"},
+            std::tuple{ParamId::Bulk, p.bulk, "kappa"}})
+        if (given(p, id, v)) both += fmt::format("{}{}", both.empty() ? "" : ", ", key);
+      if (!both.empty())
+        throwInputError(loc, "material", material_name,
+                        "fibre_annulus takes either the Mooney-Rivlin matrix (c10, c01, kappa) or "
+                        "the Hill foam matrix (foam_n, foam_C, foam_b), not both",
+                        fmt::format("{} with foam_C, foam_b", both), "one of the two matrices");
+      if (!given(p, ParamId::FoamN, p.foam_n))
+        throwInputError(loc, "material", material_name,
+                        fmt::format("missing parameter 'foam_n' ({}) of the Hill foam matrix",
+                                    kFoamN.description),
+                        "", rangeText(kFoamN));
+    } else {
+      if (given(p, ParamId::FoamN, p.foam_n))
+        throwInputError(loc, "material", material_name,
+                        "'foam_n' without the Hill foam series foam_C, foam_b", "foam_n",
+                        "foam_n, foam_C and foam_b together (instead of c10, c01, kappa)");
+      for (const ParamDecl* d : {&kC10, &kBulk})
+        if (!given(p, d->id, slot(p, d->id)))
+          throwInputError(loc, "material", material_name,
+                          fmt::format("missing parameter '{}' ({}) for type fibre_annulus (or give "
+                                      "the Hill foam matrix foam_n, foam_C, foam_b)",
+                                      d->name, d->description),
+                          "", rangeText(*d));
+    }
+  }
   switch (p.kind) {
     case MaterialKind::Elastic:
       lameFromYoungPoisson(p.youngs, p.poisson, p.lambda0, p.mu0);
@@ -376,7 +610,21 @@ void finalizeMaterial(MaterialParams& p, const SourceLoc& loc, std::string_view 
       p.c01 = 0.0;
       [[fallthrough]];
     case MaterialKind::MooneyRivlin:
-    case MaterialKind::FibreAnnulus: {
+    case MaterialKind::FibreAnnulus:
+    case MaterialKind::HillFoam: {
+      if (foam) {
+        // Linearisation of tau_k = sum_j C_j (lambda_k^b_j - J^(-n b_j)) at F = I:
+        // tau = (sum C_j b_j) (eps + n tr(eps) I), i.e. 2 mu0 = sum C_j b_j, lambda0 = n sum C_j
+        // b_j.
+        double cb = 0.0;
+        for (int j = 0; j < p.n_foam; ++j)
+          cb += p.foam_C[static_cast<size_t>(j)] * p.foam_b[static_cast<size_t>(j)];
+        p.mu0 = 0.5 * cb;
+        p.lambda0 = p.foam_n * cb;
+        const double K0 = p.lambda0 + 2.0 * p.mu0 / 3.0;  // (1/3 + n) sum C_j b_j
+        p.youngs0 = 9.0 * K0 * p.mu0 / (3.0 * K0 + p.mu0);
+        break;
+      }
       p.mu0 = 2.0 * (p.c10 + p.c01);
       if (!(p.mu0 > 0.0))
         throwInputError(loc, "material", material_name,
@@ -404,7 +652,7 @@ std::string materialParameterDocs(MaterialKind kind) {
       "| {} parameter | unit (SI) | range | required | meaning |\n|---|---|---|---|---|\n",
       materialKindName(kind));
   for (const auto& d : materialParameterTable(kind))
-    s += fmt::format("| `{}`{} | {} | {} | {} | {} |\n", d.name, d.per_prony_term ? " (list)" : "",
+    s += fmt::format("| `{}`{} | {} | {} | {} | {} |\n", d.name, d.per_term ? " (list)" : "",
                      d.si_unit, rangeText(d), d.required ? "yes" : "no", d.description);
   return s;
 }

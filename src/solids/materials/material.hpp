@@ -22,7 +22,19 @@
 //                  Nolan et al. 2014, J Mech Behav Biomed Mater 39:48):
 //                  W_f = sum_{a=+,-} k1/(2 k2) (exp(k2 (I4_a - 1)^2) - 1)  for I4_a > 1, else 0
 //                  (k2 = 0 gives the quadratic limit k1/2 (I4 - 1)^2).
-//   The three decoupled kinds accept a Prony series on the isochoric part (viscoelasticity).
+//                  The matrix may instead be the Hill foam below (keys foam_n, foam_C, foam_b
+//                  instead of c10, c01, kappa; never both); the fibres are added unchanged.
+//   hill_foam      compressible hyperfoam of Hill (1978, Adv Appl Mech 18:1) and Storåkers
+//                  (1986, J Mech Phys Solids 34:125) [*MAT_HILL_FOAM, MAT_177], principal
+//                  stretches lambda_k of F, J = det F, m = 1..6 terms:
+//                  W = sum_j C_j/b_j (lambda_1^b_j + lambda_2^b_j + lambda_3^b_j - 3
+//                                     + (J^(-n b_j) - 1)/n),
+//                  principal Kirchhoff stress tau_k = sum_j C_j (lambda_k^b_j - J^(-n b_j)),
+//                  S = sum_k tau_k / lambda_k^2 N_k N_k^T (N_k eigenvectors of C);
+//                  small strain mu0 = 1/2 sum C_j b_j, K0 = (1/3 + n) sum C_j b_j,
+//                  nu0 = n / (1 + 2 n). Not decoupled, no volumetric kappa term.
+//   The three decoupled kinds accept a Prony series on the isochoric part (viscoelasticity);
+//   hill_foam and a fibre_annulus with a foam matrix do not.
 //
 // Volumetric function: U(J) = kappa/2 (J - 1)^2, p = dU/dJ = kappa (J - 1) (the Abaqus
 // D1 = 2/kappa polynomial form and LS-DYNA *MAT_077 bulk term). Isochoric invariants
@@ -49,14 +61,21 @@
 
 namespace necksim::solids {
 
-enum class MaterialKind : std::uint8_t { Elastic, NeoHookean, MooneyRivlin, FibreAnnulus };
+enum class MaterialKind : std::uint8_t {
+  Elastic,
+  NeoHookean,
+  MooneyRivlin,
+  FibreAnnulus,
+  HillFoam
+};
 
 inline constexpr int kMaxPronyTerms = 6;
+inline constexpr int kMaxFoamTerms = 6;
 
 /// Parameters of one material (one element block). SI units. Fill through
-/// setMaterialParameter()/setPronySeries() and call finalizeMaterial() before use, or set the
-/// fields directly in code and call finalizeMaterial() (it computes the derived fields and checks
-/// ranges).
+/// setMaterialParameter()/setPronySeries()/setFoamSeries() and call finalizeMaterial() before use,
+/// or set the fields directly in code and call finalizeMaterial() (it computes the derived fields
+/// and checks ranges).
 struct MaterialParams {
   MaterialKind kind = MaterialKind::NeoHookean;
   double density = 0.0;  // kg/m^3, reference density rho0
@@ -76,6 +95,12 @@ struct MaterialParams {
   int n_prony = 0;
   std::array<double, kMaxPronyTerms> prony_g{};    // -, sum < 1
   std::array<double, kMaxPronyTerms> prony_tau{};  // s, > 0
+  // Hill foam (hill_foam, or the matrix of fibre_annulus when n_foam > 0): W above with terms
+  // j < n_foam (1..kMaxFoamTerms), sum_j foam_C[j] foam_b[j] > 0
+  int n_foam = 0;
+  std::array<double, kMaxFoamTerms> foam_C{};  // Pa, C_j
+  std::array<double, kMaxFoamTerms> foam_b{};  // -, b_j, nonzero
+  double foam_n = 0.0;                         // -, n > 0 (nu0 = n / (1 + 2 n))
   // derived by finalizeMaterial()
   double lambda0 = 0.0;          // Pa, small-strain Lame lambda
   double mu0 = 0.0;              // Pa, small-strain shear modulus
@@ -113,6 +138,9 @@ enum class ParamId : std::uint8_t {
   FibreAngle,
   PronyG,    // per term, index 0..n-1
   PronyTau,  // per term
+  FoamN,
+  FoamC,  // per term
+  FoamB,  // per term
 };
 
 struct ParamDecl {
@@ -125,16 +153,17 @@ struct ParamDecl {
   bool min_exclusive;  // (min, ...) instead of [min, ...)
   bool max_exclusive;
   bool required;
-  bool per_prony_term;  // array parameter, one value per Prony term
+  bool per_term;  // array parameter, one value per term (Prony series, Hill foam series)
   std::string_view description;
 };
 
-/// "elastic", "neo_hookean", "mooney_rivlin", "fibre_annulus".
+/// "elastic", "neo_hookean", "mooney_rivlin", "fibre_annulus", "hill_foam".
 std::string_view materialKindName(MaterialKind kind);
 /// Throws InputError at `loc` when `name` is not a known kind (lists the known ones).
 MaterialKind parseMaterialKind(std::string_view name, const SourceLoc& loc);
 
-/// The parameters a kind accepts (the Prony entries are listed for the decoupled kinds).
+/// The parameters a kind accepts (the Prony entries are listed for the decoupled kinds, the foam
+/// entries for hill_foam and fibre_annulus).
 std::span<const ParamDecl> materialParameterTable(MaterialKind kind);
 /// nullptr when `kind` has no parameter of that name.
 const ParamDecl* findMaterialParameter(MaterialKind kind, std::string_view name);
@@ -147,6 +176,12 @@ void setMaterialParameter(MaterialParams& p, std::string_view name, double value
 /// kMaxPronyTerms, a value is out of range, or sum g_i >= 1, or the kind has no viscoelasticity.
 void setPronySeries(MaterialParams& p, std::span<const double> g, std::span<const double> tau,
                     const SourceLoc& loc, std::string_view material_name);
+/// Sets the Hill foam series (C_j in Pa, b_j dimensionless) of hill_foam or of the foam matrix of
+/// fibre_annulus. Throws when sizes differ, there are none or more than kMaxFoamTerms, a value is
+/// not finite, some b_j = 0, sum C_j b_j <= 0 (no positive small-strain moduli), the kind takes no
+/// foam, or a Prony series is already set.
+void setFoamSeries(MaterialParams& p, std::span<const double> C, std::span<const double> b,
+                   const SourceLoc& loc, std::string_view material_name);
 /// Checks required parameters and cross-constraints (nu < 0.5, positive small-strain moduli,
 /// sum g < 1), computes the derived fields. Throws InputError at `loc`.
 void finalizeMaterial(MaterialParams& p, const SourceLoc& loc, std::string_view material_name);
@@ -181,11 +216,17 @@ inline int materialHistorySize(const MaterialParams& p) {
 /// St Venant–Kirchhoff. F: deformation gradient (3x3).
 void stressElastic(const MaterialParams& p, const Mat3& F, StressPoint& out);
 
+/// Hill foam (hill_foam; fibre_annulus with n_foam > 0: foam matrix + the fibres of
+/// stressDecoupled). Elastic, no history. Requires det F > 0 (NaN otherwise).
+void stressHillFoam(const MaterialParams& p, const Mat3& F, const MaterialAxes* axes,
+                    StressPoint& out);
+
 /// Decoupled hyperelastic laws (neo_hookean, mooney_rivlin, fibre_annulus), optionally
 /// viscoelastic. `axes` is used by fibre_annulus only (nullptr: global x and y). `hist` points to
 /// materialHistorySize(p) doubles of this integration point (may be nullptr when 0) and is
 /// ADVANCED by one step of length dt (s): call exactly once per time step and point.
 /// Requires det F > 0 (returns NaN stresses otherwise so the engine's finiteness check fires).
+/// A fibre_annulus with a foam matrix (n_foam > 0) is forwarded to stressHillFoam.
 void stressDecoupled(const MaterialParams& p, const Mat3& F, const MaterialAxes* axes, double dt,
                      double* hist, StressPoint& out);
 
@@ -194,6 +235,8 @@ inline void evaluateMaterial(const MaterialParams& p, const Mat3& F, const Mater
                              double dt, double* hist, StressPoint& out) {
   if (p.kind == MaterialKind::Elastic)
     stressElastic(p, F, out);
+  else if (p.kind == MaterialKind::HillFoam || p.n_foam > 0)
+    stressHillFoam(p, F, axes, out);
   else
     stressDecoupled(p, F, axes, dt, hist, out);
 }

@@ -325,7 +325,7 @@ TEST(MaterialParameters, UnknownOutOfRangeMissingAndPronyErrorsPointAtTheInput) 
 
 TEST(MaterialParameters, DocumentationTableListsEveryDeclaredParameter) {
   for (auto k : {MaterialKind::Elastic, MaterialKind::NeoHookean, MaterialKind::MooneyRivlin,
-                 MaterialKind::FibreAnnulus}) {
+                 MaterialKind::FibreAnnulus, MaterialKind::HillFoam}) {
     const std::string doc = materialParameterDocs(k);
     for (const auto& d : materialParameterTable(k))
       EXPECT_NE(doc.find(std::string("`") + std::string(d.name) + "`"), std::string::npos)

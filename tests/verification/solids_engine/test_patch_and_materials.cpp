@@ -385,3 +385,119 @@ size = [1.0, 1.0, 1.0]
 
 }  // namespace
 }  // namespace necksim::test
+
+namespace necksim::test {
+namespace {
+
+// ----------------------------------------------------------------------- Hill foam uniaxial ----
+// One hill_foam element (VIVA+ 0.2 annulus constants of *MAT_HILL_FOAM as test inputs, read from
+// the scenario's foam_C / foam_b arrays), every node prescribed on the uniaxial-stress path
+// F = diag(l, lt, lt), lt = l^(-n/(1+2n)) (closed form: the lateral stress vanishes exactly), in
+// tension to l = 1.5 and in compression to l = 0.7 (bulk viscosity off there: it would add its
+// pressure to the channels). Closed form: P = sum C_j (l^b_j - lt^b_j) / l, sigma_xx = P / lt^2.
+constexpr double kFoamC[3] = {0.115e6, 2.101e6, -0.893e6}, kFoamB[3] = {4.0, -1.0, -2.0},
+                 kFoamN = 2.0;
+
+double foamLateral(double l) {
+  return std::pow(l, -kFoamN / (1.0 + 2.0 * kFoamN));
+}
+double foamNominal(double l) {
+  double P = 0.0;
+  for (int j = 0; j < 3; ++j)
+    P += kFoamC[j] * (std::pow(l, kFoamB[j]) - std::pow(foamLateral(l), kFoamB[j])) / l;
+  return P;
+}
+
+void foamUniaxial(const std::string& formulation, double l_end) {
+  SCOPED_TRACE(formulation + " to " + std::to_string(l_end));
+  std::string ux = "[", ut = "[";
+  for (int k = 0; k <= 10; ++k) {
+    const double t = 0.1 * k, l = 1.0 + 0.1 * k * (l_end - 1.0);
+    ux += fmt::format("{}[{}, {:.17g}]", k ? ", " : "", t, l - 1.0);
+    ut += fmt::format("{}[{}, {:.17g}]", k ? ", " : "", t, foamLateral(l) - 1.0);
+  }
+  ux += "]";
+  ut += "]";
+  std::string t = fmt::format(R"(format_version = 1
+[simulation]
+end_time = 1.0
+output_interval = 0.1
+dt = 1.0e-3
+[[curve]]
+name = "ux"
+points = {}
+[[curve]]
+name = "ut"
+points = {}
+[[solid]]
+name = "cube"
+formulation = "{}"
+bulk_viscosity = {}
+material = {{ type = "hill_foam", density = 1100.0, foam_n = {}, foam_C = [{}, {}, {}], foam_b = [{}, {}, {}] }}
+[solid.box]
+size = [1.0, 1.0, 1.0]
+[[channel]]
+name = "sxx"
+kind = "solid"
+solid = "cube"
+element = 1
+quantity = "sxx"
+[[channel]]
+name = "syy"
+kind = "solid"
+solid = "cube"
+element = 1
+quantity = "syy"
+[[channel]]
+name = "pull"
+kind = "reaction"
+motion = "pull"
+component = "x"
+)",
+                              ux, ut, formulation, l_end > 1.0 ? "true" : "false", kFoamN,
+                              kFoamC[0], kFoamC[1], kFoamC[2], kFoamB[0], kFoamB[1], kFoamB[2]);
+  for (int k = 0; k <= 1; ++k)
+    for (int j = 0; j <= 1; ++j)
+      for (int i = 0; i <= 1; ++i) {
+        t += fmt::format("[[motion]]\nname = \"{}\"\ntarget = \"cube.{}\"\nothers = \"fixed\"\n",
+                         i ? "pull" : "hold", boxNodeId(1, 1, i, j, k));
+        if (i) t += "x = { displacement = \"ux\" }\n";
+        if (j) t += "y = { displacement = \"ut\" }\n";
+        if (k) t += "z = { displacement = \"ut\" }\n";
+      }
+  const Model m = modelFromToml(t);
+  ASSERT_EQ(m.solids.blocks[0].material.kind, solids::MaterialKind::HillFoam);
+  ASSERT_EQ(m.solids.blocks[0].material.n_foam, 3);
+  const RunResult r = run(m);
+  ASSERT_TRUE(r.completed) << r.failure;
+  ASSERT_EQ(r.time.size(), 11u);
+  const auto& sxx = channel(m, r, "sxx");
+  const auto& syy = channel(m, r, "syy");
+  const auto& pull = channel(m, r, "pull");
+  double max_err = 0;
+  for (size_t k = 1; k < r.time.size(); ++k) {
+    const double l = 1.0 + 0.1 * static_cast<double>(k) * (l_end - 1.0), lt = foamLateral(l);
+    const double P = foamNominal(l);
+    EXPECT_NEAR_REL(sxx[k], P / (lt * lt), 1e-6, 0.0) << "stretch " << l;
+    EXPECT_LT(std::abs(syy[k]), 1e-6 * std::abs(P)) << "stretch " << l;
+    // the drive holds the x = 1 face (reference area 1): reaction = nominal stress
+    EXPECT_NEAR_REL(pull[k], P, 1e-6, 0.0) << "stretch " << l;
+    max_err = std::max({max_err, std::abs(sxx[k] * lt * lt / P - 1), std::abs(pull[k] / P - 1)});
+  }
+  std::printf(
+      "hill_foam uniaxial (%s, engine): stretch %.2f, P = %.10g Pa (closed form %.10g Pa), max "
+      "rel. error %.2e\n",
+      formulation.c_str(), l_end, pull.back(), foamNominal(l_end), max_err);
+}
+
+TEST(SolidsEngineMaterial, HillFoamUniaxialTensionAndCompressionOnePoint) {
+  foamUniaxial("one_point", 1.5);
+  foamUniaxial("one_point", 0.7);
+}
+TEST(SolidsEngineMaterial, HillFoamUniaxialTensionAndCompressionSelectiveReduced) {
+  foamUniaxial("selective_reduced", 1.5);
+  foamUniaxial("selective_reduced", 0.7);
+}
+
+}  // namespace
+}  // namespace necksim::test

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "io/scenario_solids.hpp"
+#include "solids/materials/material.hpp"
 #include "support/scenario.hpp"
 
 TEST(SolidsScenarioDocs, DeclarationTablesAreInTheDocs) {
@@ -23,4 +24,20 @@ TEST(SolidsScenarioDocs, DeclarationTablesAreInTheDocs) {
   const std::string in_doc = doc.substr(b + begin.size(), e - b - begin.size());
   const std::string generated = necksim::io::solidsScenarioDocs() + "\n";
   EXPECT_EQ(in_doc, generated) << "generated tables:\n" << generated;
+}
+
+// docs/solids/README.md carries the material parameter tables exactly as materialParameterDocs()
+// prints them (regenerate: copy the tables this test prints on failure).
+TEST(SolidsScenarioDocs, MaterialParameterTablesAreInTheReadme) {
+  std::ifstream in(necksim::test::sourceDir() + "/docs/solids/README.md");
+  ASSERT_TRUE(in.good());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  using necksim::solids::MaterialKind;
+  for (auto k : {MaterialKind::Elastic, MaterialKind::NeoHookean, MaterialKind::MooneyRivlin,
+                 MaterialKind::FibreAnnulus, MaterialKind::HillFoam}) {
+    const std::string table = necksim::solids::materialParameterDocs(k);
+    EXPECT_NE(doc.find(table), std::string::npos) << "generated table:\n" << table;
+  }
 }
