@@ -83,9 +83,9 @@ TEST(HillFoam, UniaxialStressClosedForm) {
     EXPECT_LE((sp.S - Mat3(sp.S.diagonal().asDiagonal())).norm(), 1e-12 * std::abs(sp.S(0, 0)));
     EXPECT_NEAR_REL(sp.W, energy(Vec3(l, lt, lt)), 1e-10, 0.0) << "stretch " << l;
     std::printf(
-        "hill_foam uniaxial: stretch %.2f, lateral %.6f, P11 %.9g Pa (closed form %.9g Pa), "
-        "S22/S11 %.2e\n",
-        l, lt, P11, P, sp.S(1, 1) / sp.S(0, 0));
+        "hill_foam uniaxial: stretch %.2f, lateral %.6f, P11 %.9g Pa (closed form %.9g Pa, rel. "
+        "error %.1e), S22/S11 %.2e\n",
+        l, lt, P11, P, std::abs(P11 / P - 1.0), sp.S(1, 1) / sp.S(0, 0));
   }
   // Tension pulls, compression pushes, and the axial stress is not trivially zero.
   EXPECT_GT(nominalStress(1.1), 1e4);
