@@ -240,7 +240,8 @@ std::vector<DiscSector> annulusGroups(const DiscMesh& d, const std::vector<int>&
   std::vector<std::vector<int>> local(ng, std::vector<int>(a.numNodes(), -1));
   std::vector<Vec3> ax1(ng, Vec3::Zero()), ax2(ng, Vec3::Zero());
   for (size_t e = 0; e < a.numElements(); ++e) {
-    const auto grp = static_cast<size_t>(group_of_sector.at(static_cast<size_t>(d.annulus_sector[e])));
+    const auto grp =
+        static_cast<size_t>(group_of_sector.at(static_cast<size_t>(d.annulus_sector[e])));
     solids::HexMesh& m = out.at(grp).mesh;
     std::array<int, 8> c{};
     for (size_t k = 0; k < 8; ++k) {
@@ -453,18 +454,18 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
     solids::setPronySeries(nuc, g, tau, l, "nucleus");
     solids::finalizeMaterial(nuc, l, "nucleus");
   }
-  // --- annulus ground substance: Hill foam -> Mooney-Rivlin (c01 = 0) with the same small-strain
-  // shear and bulk moduli; fibres: the three sheet pairs of VIVA+ (mean curve, mean angle)
-  // smeared over the annulus volume as the HGO families of fibre_annulus
+  // --- annulus ground substance: the VIVA+ Hill foam itself (annulus_matrix_hill_foam = 1) or a
+  // Mooney-Rivlin (c01 = 0) with its small-strain shear and bulk moduli; fibres: the three sheet
+  // pairs of VIVA+ (mean curve, mean angle) smeared over the annulus volume as the HGO families
+  // of fibre_annulus
+  const bool foam_matrix = count("annulus_matrix_hill_foam") != 0;
   double mu_g = 0, K_g = 0;
-  {
-    std::vector<double> C, b;
-    for (int j = 1; j <= 3; ++j) {
-      C.push_back(mat.num("annulus_ground", fmt::format("C{}_Pa", j)));
-      b.push_back(mat.num("annulus_ground", fmt::format("b{}", j)));
-    }
-    hillFoamSmallStrainModuli(C, b, mat.num("annulus_ground", "n"), mu_g, K_g);
+  std::vector<double> foam_C, foam_b;
+  for (int j = 1; j <= 3; ++j) {
+    foam_C.push_back(mat.num("annulus_ground", fmt::format("C{}_Pa", j)));
+    foam_b.push_back(mat.num("annulus_ground", fmt::format("b{}", j)));
   }
+  hillFoamSmallStrainModuli(foam_C, foam_b, mat.num("annulus_ground", "n"), mu_g, K_g);
   double e_toe = 0, E_lin = 0, e_peak = 0, s_peak = 0, beta = 0, t_sheet = 0;
   const std::vector<std::string> layers = {"superficial", "mid", "deep"};
   for (const auto& ly : layers) {
@@ -524,9 +525,14 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
     const SourceLoc la = mat.loc("annulus_ground", "C1_Pa");
     solids::setMaterialParameter(ann, "density", mat.num("annulus_ground", "density_kg_per_m3"), la,
                                  "annulus");
-    solids::setMaterialParameter(ann, "c10", 0.5 * mu_g, la, "annulus");
-    solids::setMaterialParameter(ann, "c01", 0.0, la, "annulus");
-    solids::setMaterialParameter(ann, "kappa", K_g, la, "annulus");
+    if (foam_matrix) {
+      solids::setFoamSeries(ann, foam_C, foam_b, la, "annulus");
+      solids::setMaterialParameter(ann, "foam_n", mat.num("annulus_ground", "n"), la, "annulus");
+    } else {
+      solids::setMaterialParameter(ann, "c10", 0.5 * mu_g, la, "annulus");
+      solids::setMaterialParameter(ann, "c01", 0.0, la, "annulus");
+      solids::setMaterialParameter(ann, "kappa", K_g, la, "annulus");
+    }
     solids::setMaterialParameter(ann, "k1", fibre_scale * phi * k1, la, "annulus");
     solids::setMaterialParameter(ann, "k2", k2, la, "annulus");
     // BETA from the disc's vertical (docs/model/mechanics.md); fibre_annulus measures from axis 1
@@ -571,8 +577,8 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
       const solids::MaterialParams* material[3] = {&ann, &ann_vertical, &ann_matrix};
       for (size_t g = 0; g < 3; ++g)
         if (sectors[g].mesh.numElements() > 0)
-          parts.push_back({base + suffix[g], &sectors[g].mesh, &sectors[g].lower,
-                           &sectors[g].upper, sectors[g].element_axes, material[g]});
+          parts.push_back({base + suffix[g], &sectors[g].mesh, &sectors[g].lower, &sectors[g].upper,
+                           sectors[g].element_axes, material[g]});
       posterior_solid =
           base + suffix[region[static_cast<size_t>(2 * mo.core)]];  // the posterior element's
     } else if (split_sectors) {

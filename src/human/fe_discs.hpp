@@ -14,8 +14,10 @@
 // materials, SolidSpec::nodes_of; else separate nodes, optionally a penalty contact of the
 // nucleus's lateral surface against the annulus), node sets and ties of their endplate faces to
 // the two vertebrae, and
-// (with `channels`) the channels disc_<L>_annulus_energy, disc_<L>_nucleus_energy (J) and
-// disc_<L>_von_mises_anterior / _posterior (Pa, annulus, mid-height outer ring).
+// (with `channels`) the channels disc_<L>_annulus_energy (J; with cervical_annulus: of the
+// oblique crescent `disc_<L>_annulus`, the load-bearing part), disc_<L>_nucleus_energy (J) and
+// disc_<L>_von_mises_anterior / _posterior (Pa, annulus, mid-height outer ring; the posterior
+// one in `disc_<L>_annulus_posterior` with cervical_annulus).
 #include <string>
 #include <vector>
 
@@ -84,7 +86,7 @@ DiscMesh meshDisc(const DiscPlate& lower, const DiscPlate& upper, const DiscMesh
 struct DiscSector {
   solids::HexMesh mesh;
   std::vector<long> lower, upper;
-  solids::MaterialAxes axes;                        // mean of its elements' axes
+  solids::MaterialAxes axes;                       // mean of its elements' axes
   std::vector<solids::MaterialAxes> element_axes;  // per element, as in DiscMesh::annulus_axes
 };
 std::vector<DiscSector> annulusSectors(const DiscMesh& d);

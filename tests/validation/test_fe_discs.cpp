@@ -25,9 +25,15 @@ TEST(FeDiscs, ModelWithFeDiscsHasSixTiedDiscsOfTissueMass) {
   const Spec fe = io::readScenario(test::sourceDir() + "/scenarios/rear-stemper-1.8.toml",
                                    {"head_neck.discs=\"fe\""});
   EXPECT_TRUE(lumped.solids.empty());
-  // nucleus + annulus at C2-C3 ... C7-T1, both faces of each tied
-  EXPECT_EQ(fe.solids.size(), 12u);
-  EXPECT_EQ(fe.ties.size(), 24u);
+  // per level C2-C3 ... C7-T1: the nucleus and the three annulus regions (oblique crescent,
+  // posterior vertical fibres, posterolateral matrix), both faces of each tied
+  EXPECT_EQ(fe.solids.size(), 6u * 4u);
+  EXPECT_EQ(fe.ties.size(), 6u * 4u * 2u);
+  // bonded: the annulus parts share the nucleus's nodes (one mesh per disc, two materials)
+  for (size_t i = 0; i < fe.solids.size(); ++i) {
+    const bool nucleus = fe.solids[i].name.find("_nucleus") != std::string::npos;
+    EXPECT_EQ(fe.solids[i].nodes_of.empty(), nucleus) << fe.solids[i].name;
+  }
   // the disc bushings are gone (C0-C1 and C1-C2 keep theirs)
   EXPECT_EQ(lumped.bushings.size() - fe.bushings.size(), 6u);
   double volume = 0, mass = 0;
@@ -68,21 +74,11 @@ TEST(FeDiscs, SegmentFlexionExtensionAgainstPanjabi) {
   int checked = 0;
   for (const auto& row : summary["panjabi2001_at_1Nm"]) {
     ++checked;
-    const double ratio = row["ratio"].get<double>();
-    if (row["moment_Nm"].get<double>() < 0) {
-      // extension: within 30 % of Panjabi's mean
-      EXPECT_TRUE(row["within_30_percent"].get<bool>())
-          << "extension: model " << row["model_deg"] << " deg vs Panjabi " << row["panjabi_deg"];
-    } else {
-      // flexion: the FE disc is too soft (known deviation, docs/model/fe-discs.md: no bonded
-      // nucleus-annulus interface; measured 2.09 x Panjabi with per-element fibre axes); pinned
-      // to its present range so that a change is seen: softer than Panjabi's mean, by less
-      // than a factor 2.5
-      EXPECT_GT(ratio, 1.0) << "flexion: model " << row["model_deg"] << " deg vs Panjabi "
-                            << row["panjabi_deg"];
-      EXPECT_LT(ratio, 2.5) << "flexion: model " << row["model_deg"] << " deg vs Panjabi "
-                            << row["panjabi_deg"];
-    }
+    // within 30 % of Panjabi's mean in flexion and extension (docs/model/fe-discs.md: measured
+    // 0.76 and 0.99 with this ramp)
+    EXPECT_TRUE(row["within_30_percent"].get<bool>())
+        << row["moment_Nm"] << " N m: model " << row["model_deg"] << " deg vs Panjabi "
+        << row["panjabi_deg"] << " deg";
   }
   EXPECT_EQ(checked, 2);
 }
@@ -106,9 +102,14 @@ TEST(FeDiscs, AnnulusFibresFollowTheWallElementByElement) {
           << s.name << " element " << e;
       min_dot = std::min(min_dot, b.axes[e].axis1.dot(b.axes[0].axis1));
     }
-    EXPECT_LT(min_dot, -0.9) << s.name
-                             << ": some element's circumferential axis points the other way round";
+    // element axes at the elements' mid-angles: the oblique crescent's first element (11 deg from
+    // anterior) and its farthest (259 deg) are 112 deg apart (cos = -0.38), the two posterior
+    // sectors' elements 22.5 deg (0.92); the same pair for all elements would give 1
+    const bool crescent =
+        s.name.size() > 8 && s.name.compare(s.name.size() - 8, 8, "_annulus") == 0;
+    EXPECT_LT(min_dot, crescent ? -0.3 : 0.99)
+        << s.name << ": the circumferential axis does not turn with the wall";
     ++checked;
   }
-  EXPECT_EQ(checked, 6);
+  EXPECT_EQ(checked, 18);
 }

@@ -2,6 +2,9 @@
 // frustum, positive Jacobians, tied faces on the endplates, and the material mappings.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <set>
+
 #include <cmath>
 #include <numbers>
 
@@ -73,6 +76,74 @@ void expectFrustumVolume(const DiscPlate& lo, const DiscPlate& up, double h) {
   EXPECT_NEAR_REL(sn.volume / (sn.volume + sa.volume), o.nucleus_area_fraction, 1e-10, 0.0);
   EXPECT_GT(sn.min_jacobian_ratio, 0.2);
   EXPECT_GT(sa.min_jacobian_ratio, 0.2);
+}
+
+TEST(FeDiscMesh, CervicalAnnulusRegionsFollowMercerAndBogduk) {
+  // 16 sectors of 22.5 deg from anterior: centres 11.25, 33.75, ... deg; with vertical fibres from
+  // 150 deg and no fibres from 112.5 deg: the two sectors astride the posterior midline are
+  // vertical, the next two on each side have no fibres, the rest (anterior crescent and the
+  // lateral walls up to 101.25 deg) are oblique; symmetric left/right
+  const std::vector<int> expected = {0, 0, 0, 0, 0, 2, 2, 1, 1, 2, 2, 0, 0, 0, 0, 0};
+  for (int i = 0; i < 16; ++i)
+    EXPECT_EQ(human::cervicalAnnulusRegion(i, 16, 150.0, 112.5), expected[static_cast<size_t>(i)])
+        << "sector " << i;
+  // degenerate bounds: 180 / 180 puts every sector in the oblique crescent
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(human::cervicalAnnulusRegion(i, 16, 180.0, 180.0), 0);
+}
+
+TEST(FeDiscMesh, AnnulusGroupsPartitionTheAnnulusAndKeepEachElementsAxes) {
+  const DiscPlate lo = plate({0, 0, 0}, {0, 0, 1}, 0.017, 0.030),
+                  up = plate({0, 0, 0.005}, {0, 0, -1}, 0.021, 0.027);
+  const DiscMesh d = human::meshDisc(lo, up, DiscMeshOptions{}, {});
+  std::vector<int> region(16);
+  for (int i = 0; i < 16; ++i)
+    region[static_cast<size_t>(i)] = human::cervicalAnnulusRegion(i, 16, 150.0, 112.5);
+  const auto groups = human::annulusGroups(d, region, 3);
+  ASSERT_EQ(groups.size(), 3u);
+  std::map<long, size_t> element_index;
+  for (size_t e = 0; e < d.annulus.numElements(); ++e) element_index[d.annulus.element_ids[e]] = e;
+  size_t ne = 0;
+  for (size_t g = 0; g < 3; ++g) {
+    const auto& m = groups[g].mesh;
+    ne += m.numElements();
+    ASSERT_EQ(groups[g].element_axes.size(), m.numElements());
+    for (size_t e = 0; e < m.numElements(); ++e) {
+      const size_t k = element_index.at(m.element_ids[e]);
+      EXPECT_EQ(region[static_cast<size_t>(d.annulus_sector[k])], static_cast<int>(g));
+      EXPECT_NEAR((groups[g].element_axes[e].axis1 - d.annulus_axes[k].axis1).norm(), 0.0, 0.0);
+    }
+  }
+  EXPECT_EQ(ne, d.annulus.numElements());
+  // 3 rings x 4 layers per sector: 10 oblique, 2 vertical and 4 fibre-free sectors
+  EXPECT_EQ(groups[0].mesh.numElements(), 10u * 3 * 4);
+  EXPECT_EQ(groups[1].mesh.numElements(), 2u * 3 * 4);
+  EXPECT_EQ(groups[2].mesh.numElements(), 4u * 3 * 4);
+}
+
+TEST(FeDiscMesh, BondedAnnulusTakesTheNucleusIdsOnTheInterfaceOnly) {
+  const DiscPlate lo = plate({0, 0, 0}, {0, 0, 1}, 0.017, 0.030),
+                  up = plate({0, 0, 0.005}, {0, 0, -1}, 0.021, 0.027);
+  const DiscMeshOptions o;
+  const DiscMesh d = human::meshDisc(lo, up, o, {});
+  const auto ids = human::bondedAnnulusIds(d);
+  ASSERT_EQ(ids.size(), d.annulus.numNodes());
+  const long n_nucleus = static_cast<long>(d.nucleus.numNodes());
+  size_t shared = 0;
+  std::set<long> seen;
+  for (size_t n = 0; n < ids.size(); ++n) {
+    EXPECT_TRUE(seen.insert(ids[n]).second) << "id " << ids[n] << " twice";
+    if (ids[n] <= n_nucleus) {
+      ++shared;
+      // the shared node is the nucleus node at the same place
+      const size_t m = static_cast<size_t>(ids[n] - 1);
+      for (int k = 0; k < 3; ++k)
+        EXPECT_EQ(d.annulus.coords[3 * n + static_cast<size_t>(k)],
+                  d.nucleus.coords[3 * m + static_cast<size_t>(k)]);
+    }
+  }
+  // the interface: the nucleus boundary ring (4 core nodes around) on every node layer
+  EXPECT_EQ(shared, static_cast<size_t>(4 * o.core * (o.layers + 1)));
+  EXPECT_EQ(*seen.rbegin(), n_nucleus + static_cast<long>(ids.size() - shared));
 }
 
 }  // namespace
