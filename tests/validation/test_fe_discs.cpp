@@ -9,6 +9,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -20,15 +23,42 @@
 
 using namespace necksim;
 
+namespace {
+// A copy of data/human/head_neck with cervical_annulus = 1 in discs/fe_disc_model.csv.
+std::string cervicalDataDir() {
+  namespace fs = std::filesystem;
+  const fs::path src = fs::path(test::sourceDir()) / "data" / "human" / "head_neck";
+  const fs::path dst = fs::temp_directory_path() / "necksim_head_neck_cervical_annulus";
+  fs::remove_all(dst);
+  fs::copy(src, dst, fs::copy_options::recursive);
+  const fs::path csv = dst / "discs" / "fe_disc_model.csv";
+  std::ifstream in(csv);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const std::string key = "\ncervical_annulus,0,";
+  const auto at = s.find(key);
+  if (at == std::string::npos) throw std::runtime_error("no cervical_annulus,0 in " + csv.string());
+  s.replace(at, key.size(), "\ncervical_annulus,1,");
+  std::ofstream(csv) << s;
+  return dst.string();
+}
+}  // namespace
+
 TEST(FeDiscs, ModelWithFeDiscsHasSixTiedDiscsOfTissueMass) {
   const Spec lumped = io::readScenario(test::sourceDir() + "/scenarios/rear-stemper-1.8.toml", {});
   const Spec fe = io::readScenario(test::sourceDir() + "/scenarios/rear-stemper-1.8.toml",
                                    {"head_neck.discs=\"fe\""});
   EXPECT_TRUE(lumped.solids.empty());
-  // per level C2-C3 ... C7-T1: the nucleus and the three annulus regions (oblique crescent,
-  // posterior vertical fibres, posterolateral matrix), both faces of each tied
-  EXPECT_EQ(fe.solids.size(), 6u * 4u);
-  EXPECT_EQ(fe.ties.size(), 6u * 4u * 2u);
+  // per level C2-C3 ... C7-T1: the nucleus and the annulus, both faces of each tied
+  EXPECT_EQ(fe.solids.size(), 6u * 2u);
+  EXPECT_EQ(fe.ties.size(), 6u * 2u * 2u);
+  // with the cervical annulus regions (Mercer & Bogduk 1999): nucleus, oblique crescent,
+  // posterior vertical fibres, posterolateral matrix
+  const Spec cervical = io::readScenario(
+      test::sourceDir() + "/scenarios/rear-stemper-1.8.toml",
+      {"head_neck.discs=\"fe\"", "head_neck.data_dir=\"" + cervicalDataDir() + "\""});
+  EXPECT_EQ(cervical.solids.size(), 6u * 4u);
   // bonded: the annulus parts share the nucleus's nodes (one mesh per disc, two materials)
   for (size_t i = 0; i < fe.solids.size(); ++i) {
     const bool nucleus = fe.solids[i].name.find("_nucleus") != std::string::npos;
@@ -102,14 +132,9 @@ TEST(FeDiscs, AnnulusFibresFollowTheWallElementByElement) {
           << s.name << " element " << e;
       min_dot = std::min(min_dot, b.axes[e].axis1.dot(b.axes[0].axis1));
     }
-    // element axes at the elements' mid-angles: the oblique crescent's first element (11 deg from
-    // anterior) and its farthest (259 deg) are 112 deg apart (cos = -0.38), the two posterior
-    // sectors' elements 22.5 deg (0.92); the same pair for all elements would give 1
-    const bool crescent =
-        s.name.size() > 8 && s.name.compare(s.name.size() - 8, 8, "_annulus") == 0;
-    EXPECT_LT(min_dot, crescent ? -0.3 : 0.99)
-        << s.name << ": the circumferential axis does not turn with the wall";
+    EXPECT_LT(min_dot, -0.9) << s.name
+                             << ": some element's circumferential axis points the other way round";
     ++checked;
   }
-  EXPECT_EQ(checked, 18);
+  EXPECT_EQ(checked, 6);
 }
