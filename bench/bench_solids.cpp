@@ -43,7 +43,7 @@ solids::MaterialParams material(int kind) {
       solids::setPronySeries(p, g, tau, loc, "visco");
       break;
     }
-    default:
+    case 3:
       p.kind = solids::MaterialKind::FibreAnnulus;
       p.c10 = 5e4;
       p.bulk = 5e6;
@@ -51,13 +51,27 @@ solids::MaterialParams material(int kind) {
       p.k2 = 2.0;
       p.fibre_angle = 0.5;
       break;
+    default: {
+      // the VIVA+ annulus ground substance (docs/model/fe-discs.md): 4 the Hill foam alone,
+      // 5 as the matrix of fibre_annulus (the FE discs' annulus)
+      const std::vector<double> C = {0.115e6, 2.101e6, -0.893e6}, b = {4.0, -1.0, -2.0};
+      p.kind = kind == 4 ? solids::MaterialKind::HillFoam : solids::MaterialKind::FibreAnnulus;
+      solids::setFoamSeries(p, C, b, loc, "foam");
+      p.foam_n = 2.0;
+      if (kind == 5) {
+        p.k1 = 1e6;
+        p.k2 = 2.0;
+        p.fibre_angle = 0.5;
+      }
+      break;
+    }
   }
   solids::finalizeMaterial(p, loc, "bench");
   return p;
 }
 
-const char* kMaterialNames[] = {"elastic", "neo_hookean", "visco_neo_hookean_3prony",
-                                "fibre_annulus"};
+const char* kMaterialNames[] = {"elastic",       "neo_hookean", "visco_neo_hookean_3prony",
+                                "fibre_annulus", "hill_foam",   "fibre_annulus_hill_foam"};
 
 // args: formulation (0 one-point stiffness HG, 1 one-point viscous HG, 2 selective-reduced),
 // material
@@ -105,7 +119,7 @@ void BM_Hex8Step(benchmark::State& state) {
                                  : (form == 1 ? "1-point viscous HG" : "1-point stiffness HG")) +
                  ", " + kMaterialNames[mat_kind]);
 }
-BENCHMARK(BM_Hex8Step)->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Hex8Step)->ArgsProduct({{0, 1, 2}, {0, 1, 2, 3, 4, 5}})->Unit(benchmark::kMillisecond);
 
 // Node-to-surface: the top skin of a plate as master, a second plate's bottom nodes as slaves
 // lying 0.1 element sizes inside it (every slave in contact). Search rebuilt every 100 steps.
