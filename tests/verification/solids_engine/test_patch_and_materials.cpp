@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "solids/materials/material.hpp"
 #include "support/approx.hpp"
@@ -150,15 +151,21 @@ double lateralStretch(double l) {
   return 0.5 * (lo + hi);
 }
 
-std::string uniaxialScenario(const std::string& formulation) {
+// TOML point arrays of the axial ("ux") and lateral ("ut") displacement curves of a unit cube
+// stretched to l(k) at t = 0.1 k s, k = 0 ... 10, its lateral stretch given by `lateral`.
+std::pair<std::string, std::string> stretchCurves(const std::function<double(int)>& l,
+                                                  const std::function<double(double)>& lateral) {
   std::string ux = "[", ut = "[";
   for (int k = 0; k <= 10; ++k) {
-    const double t = 0.1 * k, l = 1.0 + 0.05 * k;
-    ux += fmt::format("{}[{}, {:.17g}]", k ? ", " : "", t, l - 1.0);
-    ut += fmt::format("{}[{}, {:.17g}]", k ? ", " : "", t, lateralStretch(l) - 1.0);
+    const double t = 0.1 * k;
+    ux += fmt::format("{}[{}, {:.17g}]", k ? ", " : "", t, l(k) - 1.0);
+    ut += fmt::format("{}[{}, {:.17g}]", k ? ", " : "", t, lateral(l(k)) - 1.0);
   }
-  ux += "]";
-  ut += "]";
+  return {ux + "]", ut + "]"};
+}
+
+std::string uniaxialScenario(const std::string& formulation) {
+  const auto [ux, ut] = stretchCurves([](int k) { return 1.0 + 0.05 * k; }, lateralStretch);
   std::string t = fmt::format(R"(format_version = 1
 [simulation]
 end_time = 1.0
@@ -410,14 +417,8 @@ double foamNominal(double l) {
 
 void foamUniaxial(const std::string& formulation, double l_end) {
   SCOPED_TRACE(formulation + " to " + std::to_string(l_end));
-  std::string ux = "[", ut = "[";
-  for (int k = 0; k <= 10; ++k) {
-    const double t = 0.1 * k, l = 1.0 + 0.1 * k * (l_end - 1.0);
-    ux += fmt::format("{}[{}, {:.17g}]", k ? ", " : "", t, l - 1.0);
-    ut += fmt::format("{}[{}, {:.17g}]", k ? ", " : "", t, foamLateral(l) - 1.0);
-  }
-  ux += "]";
-  ut += "]";
+  const auto [ux, ut] =
+      stretchCurves([l_end](int k) { return 1.0 + 0.1 * k * (l_end - 1.0); }, foamLateral);
   std::string t = fmt::format(R"(format_version = 1
 [simulation]
 end_time = 1.0
