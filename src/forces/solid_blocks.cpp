@@ -92,6 +92,26 @@ std::string solidCulprit(const Model& m, const State& s) {
   return {};
 }
 
+std::string smallestSolidStep(const Model& m, const State& s) {
+  double best = std::numeric_limits<double>::infinity();
+  std::string what;
+  for (size_t b = 0; b < m.solids.blocks.size(); ++b) {
+    const SolidBlock& B = m.solids.blocks[b];
+    const SolidBlockState& bs = s.solids.blocks[b];
+    if (bs.dt < best && bs.dt_element >= 0) {
+      best = bs.dt;
+      what = fmt::format("hex {} of solid '{}'", B.element_ids[static_cast<size_t>(bs.dt_element)],
+                         B.name);
+    }
+  }
+  for (size_t c = 0; c < m.solids.contacts.size(); ++c)
+    if (s.solids.contacts[c].dt < best) {
+      best = s.solids.contacts[c].dt;
+      what = fmt::format("contact '{}'", m.solids.contacts[c].name);
+    }
+  return what;
+}
+
 void addSolidStableSteps(const Model& m, TimeStepInfo& info) {
   auto add = [&](double dt, std::string what) {
     if (!(dt < std::numeric_limits<double>::infinity())) return;

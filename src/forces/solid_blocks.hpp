@@ -27,6 +27,10 @@ void accumulateSolids(const Model& m, State& s, bool first);
 /// (defined at FILE:LINE:COL)", or empty. The runner names it when a run becomes unstable.
 std::string solidCulprit(const Model& m, const State& s);
 
+/// The solid element or contact with the smallest current step (State::solids, mass scaling
+/// applied), as "hex 12 of solid 'block'" or the contact's name; empty without solids.
+std::string smallestSolidStep(const Model& m, const State& s);
+
 /// Lowers `info` (stable step, controlling entity, the five smallest limits) with the initial
 /// element steps of the solids ("hex 12 of solid 'block'") and the contacts' penalty steps.
 void addSolidStableSteps(const Model& m, TimeStepInfo& info);

@@ -44,6 +44,10 @@ nlohmann::json makeSummary(const Model& m, const RunResult& r) {
   if (!m.solids.empty()) {
     j["dt_reductions"] =
         r.dt_reductions;  // the step followed the solids' element/contact steps: dt_min < dt_mean
+    if (!r.dt_min_controlling.empty()) {
+      j["dt_min_time"] = r.dt_min_time;
+      j["dt_min_controlling"] = r.dt_min_controlling;
+    }
     j["solids"] = solidsInfo(m);
   }
   j["wall_seconds"] = r.wall_seconds;

@@ -216,7 +216,12 @@ RunResult run(const Model& m, State& s, const RunOptions& opt) {
       }
     }
     dt_sum += s.dt;
-    dt_min = std::min(dt_min, s.dt);
+    if (s.dt < dt_min) {
+      // a new smallest step (rare: the step only goes down when the solids lower it)
+      dt_min = s.dt;
+      r.dt_min_time = s.time;
+      r.dt_min_controlling = forces::smallestSolidStep(m, s);
+    }
     // instability watch
     const EnergyState& e = s.energy;
     const double rel = e.scale > 0 ? std::abs(e.error()) / e.scale : 0.0;

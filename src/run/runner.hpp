@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "model/model.hpp"
 #include "io/animation.hpp"
+#include "model/model.hpp"
 #include "model/state.hpp"
 
 namespace necksim {
@@ -16,17 +16,21 @@ struct RunOptions {
   /// Called now and then with the fraction done (0..1) and the simulated time.
   std::function<void(double fraction, double time)> progress;
   bool check_energy = true;
-  bool record_animation = false;  // body poses and line elements every model.output.animation_interval
+  bool record_animation =
+      false;  // body poses and line elements every model.output.animation_interval
 };
 
 struct RunResult {
-  std::vector<double> time;                   // s, one per sample
-  std::vector<std::vector<double>> values;    // [channel][sample], output units
+  std::vector<double> time;                 // s, one per sample
+  std::vector<std::vector<double>> values;  // [channel][sample], output units
   std::int64_t steps = 0;
-  double dt_min = 0, dt_mean = 0;             // s
-  int dt_reductions = 0;                      // times the step was lowered for the solids (run/adaptive_step.hpp)
+  double dt_min = 0, dt_mean = 0;  // s
+  int dt_reductions = 0;   // times the step was lowered for the solids (run/adaptive_step.hpp)
+  double dt_min_time = 0;  // s, when the step first reached dt_min
+  std::string
+      dt_min_controlling;  // what set it then ("hex 12 of solid 'b'"); empty: the initial step's
   double wall_seconds = 0;
-  EnergyState energy;                         // at the end
+  EnergyState energy;  // at the end
   double final_relative_error = 0;
   // the state at the end of the settling phase (simulation.settle_end, when the run starts before
   // it): the largest CG speed (m/s) and angular speed (rad/s) of the free bodies, and which bodies
@@ -36,8 +40,8 @@ struct RunResult {
     std::string body, angular_body;
   } settling;
   bool completed = false;
-  std::string failure;                        // set when the run stopped early
-  io::Animation animation;                    // when RunOptions::record_animation (no meshes)
+  std::string failure;      // set when the run stopped early
+  io::Animation animation;  // when RunOptions::record_animation (no meshes)
 };
 
 /// Runs the model from a fresh initial state. On instability it stops, fills `failure` and

@@ -343,6 +343,14 @@ quantity = "time_step"
   EXPECT_LT(r.energy.max_relative_error, 0.02);
   const nlohmann::json j = io::makeSummary(m, r);
   EXPECT_EQ(j["dt_reductions"].get<int>(), r.dt_reductions);
+  // the summary names what set the smallest step, and when: an element of the crushed block,
+  // late in the crush (the elements get shorter and stiffer as it goes on)
+  EXPECT_EQ(r.dt_min_controlling.rfind("hex ", 0), 0u) << r.dt_min_controlling;
+  EXPECT_NE(r.dt_min_controlling.find("of solid 'block'"), std::string::npos);
+  EXPECT_GT(r.dt_min_time, 0.01);
+  EXPECT_LE(r.dt_min_time, 0.02 + 1e-12);
+  EXPECT_EQ(j["dt_min_controlling"].get<std::string>(), r.dt_min_controlling);
+  EXPECT_DOUBLE_EQ(j["dt_min_time"].get<double>(), r.dt_min_time);
 }
 
 // Tension-only fibres (fibre_annulus) add 8 k1 to rho0 c^2 at the first stretch; the initial
