@@ -164,8 +164,12 @@ std::pair<std::string, std::string> stretchCurves(const std::function<double(int
   return {ux + "]", ut + "]"};
 }
 
-std::string uniaxialScenario(const std::string& formulation) {
-  const auto [ux, ut] = stretchCurves([](int k) { return 1.0 + 0.05 * k; }, lateralStretch);
+// A unit one-element cube in uniaxial stress, every node prescribed: x = l X, y = lt Y,
+// z = lt Z from the curves "ux", "ut" (the four x = 1 nodes are the motion "pull"); `solid_keys`
+// are the solid's formulation and material lines. Channels: sxx, syy, szz of element 1 and the
+// x reaction of "pull".
+std::string uniaxialCube(const std::pair<std::string, std::string>& curves,
+                         const std::string& solid_keys) {
   std::string t = fmt::format(R"(format_version = 1
 [simulation]
 end_time = 1.0
@@ -179,9 +183,7 @@ name = "ut"
 points = {}
 [[solid]]
 name = "cube"
-formulation = "{}"
-material = {{ type = "neo_hookean", density = 1000.0, mu = {}, kappa = {} }}
-[solid.box]
+{}[solid.box]
 size = [1.0, 1.0, 1.0]
 [[channel]]
 name = "sxx"
@@ -207,8 +209,7 @@ kind = "reaction"
 motion = "pull"
 component = "x"
 )",
-                              ux, ut, formulation, kMu, kKappa);
-  // every node fully prescribed: x = l X, y = lt Y, z = lt Z (the four x = 1 nodes are "pull")
+                              curves.first, curves.second, solid_keys);
   for (int k = 0; k <= 1; ++k)
     for (int j = 0; j <= 1; ++j)
       for (int i = 0; i <= 1; ++i) {
@@ -219,6 +220,14 @@ component = "x"
         if (k) t += "z = { displacement = \"ut\" }\n";
       }
   return t;
+}
+
+std::string uniaxialScenario(const std::string& formulation) {
+  return uniaxialCube(
+      stretchCurves([](int k) { return 1.0 + 0.05 * k; }, lateralStretch),
+      fmt::format("formulation = \"{}\"\nmaterial = {{ type = \"neo_hookean\", density = 1000.0, "
+                  "mu = {}, kappa = {} }}\n",
+                  formulation, kMu, kKappa));
 }
 
 void uniaxial(const std::string& formulation) {
@@ -417,55 +426,13 @@ double foamNominal(double l) {
 
 void foamUniaxial(const std::string& formulation, double l_end) {
   SCOPED_TRACE(formulation + " to " + std::to_string(l_end));
-  const auto [ux, ut] =
-      stretchCurves([l_end](int k) { return 1.0 + 0.1 * k * (l_end - 1.0); }, foamLateral);
-  std::string t = fmt::format(R"(format_version = 1
-[simulation]
-end_time = 1.0
-output_interval = 0.1
-dt = 1.0e-3
-[[curve]]
-name = "ux"
-points = {}
-[[curve]]
-name = "ut"
-points = {}
-[[solid]]
-name = "cube"
-formulation = "{}"
-bulk_viscosity = {}
-material = {{ type = "hill_foam", density = 1100.0, foam_n = {}, foam_C = [{}, {}, {}], foam_b = [{}, {}, {}] }}
-[solid.box]
-size = [1.0, 1.0, 1.0]
-[[channel]]
-name = "sxx"
-kind = "solid"
-solid = "cube"
-element = 1
-quantity = "sxx"
-[[channel]]
-name = "syy"
-kind = "solid"
-solid = "cube"
-element = 1
-quantity = "syy"
-[[channel]]
-name = "pull"
-kind = "reaction"
-motion = "pull"
-component = "x"
-)",
-                              ux, ut, formulation, l_end > 1.0 ? "true" : "false", kFoamN,
-                              kFoamC[0], kFoamC[1], kFoamC[2], kFoamB[0], kFoamB[1], kFoamB[2]);
-  for (int k = 0; k <= 1; ++k)
-    for (int j = 0; j <= 1; ++j)
-      for (int i = 0; i <= 1; ++i) {
-        t += fmt::format("[[motion]]\nname = \"{}\"\ntarget = \"cube.{}\"\nothers = \"fixed\"\n",
-                         i ? "pull" : "hold", boxNodeId(1, 1, i, j, k));
-        if (i) t += "x = { displacement = \"ux\" }\n";
-        if (j) t += "y = { displacement = \"ut\" }\n";
-        if (k) t += "z = { displacement = \"ut\" }\n";
-      }
+  const std::string t = uniaxialCube(
+      stretchCurves([l_end](int k) { return 1.0 + 0.1 * k * (l_end - 1.0); }, foamLateral),
+      fmt::format(
+          "formulation = \"{}\"\nbulk_viscosity = {}\nmaterial = {{ type = \"hill_foam\", "
+          "density = 1100.0, foam_n = {}, foam_C = [{}, {}, {}], foam_b = [{}, {}, {}] }}\n",
+          formulation, l_end > 1.0 ? "true" : "false", kFoamN, kFoamC[0], kFoamC[1], kFoamC[2],
+          kFoamB[0], kFoamB[1], kFoamB[2]));
   const Model m = modelFromToml(t);
   ASSERT_EQ(m.solids.blocks[0].material.kind, solids::MaterialKind::HillFoam);
   ASSERT_EQ(m.solids.blocks[0].material.n_foam, 3);
