@@ -46,15 +46,21 @@ void printSummary(const Model& m) {
       mass += b.mass;
     }
     fmt::print(
-        "  solids {} ({} hexahedra, {:.6g} kg), contacts {}; mass scaling added {:.6g} kg ({:.3g} "
+        "  solids {} ({} hexahedra, {:.6g} kg), contacts {}, fluid cavities {}; mass scaling added "
+        "{:.6g} kg ({:.3g} "
         "% of the solids' mass)\n",
-        m.solids.blocks.size(), hex, mass, m.solids.contacts.size(), m.solids.added_mass,
-        mass > 0 ? 100.0 * m.solids.added_mass / mass : 0.0);
+        m.solids.blocks.size(), hex, mass, m.solids.contacts.size(), m.solids.cavities.size(),
+        m.solids.added_mass, mass > 0 ? 100.0 * m.solids.added_mass / mass : 0.0);
     for (const auto& b : m.solids.blocks)
       if (b.added_mass > 0 || b.mass_scaling_dynamic)
         fmt::print("    solid '{}': added {:.6g} kg to reach a step of {:.4g} s{}\n", b.name,
                    b.added_mass, b.mass_scaling_dt,
                    b.mass_scaling_dynamic ? "; more during the run where it falls below" : "");
+    for (const auto& c : m.solids.cavities)
+      fmt::print(
+          "    fluid cavity '{}': {} faces on {} nodes, V0 {:.6g} m^3, bulk modulus {:.6g} Pa, "
+          "fluid mass {:.6g} kg, pressure-mode step {:.4g} s\n",
+          c.name, c.surface.numFaces(), c.nodes.size(), c.V0, c.bulk_modulus, c.fluid_mass, c.dt0);
   }
   if (std::isfinite(m.dt.stable))
     fmt::print("  stable time step {:.6g} s, controlled by {}\n", m.dt.stable, m.dt.controlling);

@@ -76,6 +76,7 @@ Dim quantityDim(Quantity q) {
     case Quantity::Damping: return {0, 1, -1, 0};
     case Quantity::Pressure: return {-1, 1, -2, 0};
     case Quantity::Density: return {-3, 1, 0, 0};
+    case Quantity::Volume: return {3, 0, 0, 0};
     case Quantity::Energy: return {2, 1, -2, 0};
   }
   return {};
@@ -148,7 +149,7 @@ std::optional<Parsed> parseExpr(std::string_view expr, std::string* error) {
 }  // namespace
 
 std::optional<Quantity> parseQuantity(std::string_view name) {
-  static constexpr std::array<std::pair<std::string_view, Quantity>, 17> kNames = {{
+  static constexpr std::array<std::pair<std::string_view, Quantity>, 18> kNames = {{
       {"dimensionless", Quantity::Dimensionless},
       {"time", Quantity::Time},
       {"length", Quantity::Length},
@@ -165,6 +166,7 @@ std::optional<Quantity> parseQuantity(std::string_view name) {
       {"damping", Quantity::Damping},
       {"pressure", Quantity::Pressure},
       {"density", Quantity::Density},
+      {"volume", Quantity::Volume},
       {"energy", Quantity::Energy},
   }};
   for (const auto& [n, q] : kNames)
@@ -190,6 +192,7 @@ std::string_view quantityName(Quantity q) {
     case Quantity::Damping: return "damping";
     case Quantity::Pressure: return "pressure";
     case Quantity::Density: return "density";
+    case Quantity::Volume: return "volume";
     case Quantity::Energy: return "energy";
   }
   return "?";
@@ -213,6 +216,7 @@ std::string_view siUnit(Quantity q) {
     case Quantity::Damping: return "N*s/m";
     case Quantity::Pressure: return "Pa";
     case Quantity::Density: return "kg/m^3";
+    case Quantity::Volume: return "m^3";
     case Quantity::Energy: return "J";
   }
   return "?";

@@ -22,12 +22,13 @@ enum class Quantity {
   Angle,
   AngularVelocity,
   AngularAcceleration,
-  Stiffness,         // N/m
+  Stiffness,            // N/m
   RotationalStiffness,  // N m / rad
-  Damping,           // N s/m
-  Pressure,          // Pa
-  Density,           // kg/m^3
-  Energy,            // J
+  Damping,              // N s/m
+  Pressure,             // Pa
+  Density,              // kg/m^3
+  Volume,               // m^3
+  Energy,               // J
 };
 
 /// Parses a quantity name ("acceleration", "force", ...). nullopt when unknown.

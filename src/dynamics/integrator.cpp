@@ -6,6 +6,7 @@
 #include "forces/contacts.hpp"
 #include "forces/discrete_elements.hpp"
 #include "forces/ellipsoid_contacts.hpp"
+#include "forces/fluid_cavities.hpp"
 #include "forces/solid_blocks.hpp"
 #include "forces/spring.hpp"
 
@@ -240,6 +241,7 @@ void computeForces(const Model& m, State& s, bool first) {
   if (!m.solids.empty()) {
     forces::accumulateSolids(m, s, first);    // hexahedra (forces/solid_blocks.hpp)
     forces::accumulateContacts(m, s, first);  // penalty contacts (forces/contacts.hpp)
+    forces::accumulateFluidCavities(m, s, first);  // (forces/fluid_cavities.hpp)
   }
   applyLoads(m, s, first);
   transferTiedNodeForces(m, s);

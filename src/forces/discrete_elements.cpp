@@ -25,12 +25,13 @@ double musclePotential(const hill::HillParams& p, double Na, double delta) {
 
 void accumulateMuscles(const Model& m, State& s, bool first) {
   const MuscleTable& M = m.muscles;
+  const double ramp = m.sim.activationRamp(s.time);  // settling ramp ([simulation])
   double stored = 0, work = 0;
   for (size_t i = 0; i < M.size(); ++i) {
     const size_t p = static_cast<size_t>(M.path[i]);
     const PathKinematics k = pathKinematics(s, m.paths, p);
     const hill::HillParams& hp = M.params[i];
-    const double Na = activation::activationAt(M.activation[i], s.time);
+    const double Na = activation::activationAt(M.activation[i], s.time) * ramp;
     const double delta = k.length - hp.L_ofib;
     const hill::HillForce f = hill::totalForce(hp, Na, delta, k.rate);
     applyPathTension(s, m.paths, p, f.total);

@@ -176,6 +176,11 @@ std::string smallestSolidStep(const Model& m, const State& s) {
       best = s.solids.contacts[c].dt;
       what = fmt::format("contact '{}'", m.solids.contacts[c].name);
     }
+  for (size_t c = 0; c < m.solids.cavities.size(); ++c)
+    if (s.solids.cavities[c].dt < best) {
+      best = s.solids.cavities[c].dt;
+      what = fmt::format("fluid cavity '{}'", m.solids.cavities[c].name);
+    }
   return what;
 }
 
@@ -193,6 +198,8 @@ void addSolidStableSteps(const Model& m, TimeStepInfo& info) {
       add(B.dt0, fmt::format("hex {} of solid '{}'",
                              B.element_ids[static_cast<size_t>(B.dt0_element)], B.name));
   for (const ContactInterface& c : m.solids.contacts) add(c.dt0, c.dt0_what);
+  for (const FluidCavity& c : m.solids.cavities)
+    add(c.dt0, fmt::format("fluid cavity '{}' (pressure mode)", c.name));
   std::sort(info.limiting.begin(), info.limiting.end());
   if (info.limiting.size() > 5) info.limiting.resize(5);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <unordered_map>
 
 #include "io/csv_table.hpp"
 #include "solids/hex8.hpp"
@@ -398,6 +399,47 @@ std::vector<long> bondedAnnulusIds(const DiscMesh& d) {
   return ids;
 }
 
+std::vector<std::vector<long>> nucleusCavityFaces(const DiscMesh& d) {
+  // annulus nodes on the nucleus boundary: those where the nucleus mesh has a node too
+  long nucleus_max = 0;
+  for (long id : d.nucleus.node_ids) nucleus_max = std::max(nucleus_max, id);
+  const std::vector<long> bonded = bondedAnnulusIds(d);
+  std::vector<char> inner(d.annulus.numNodes(), 0);
+  for (size_t n = 0; n < bonded.size(); ++n) inner[n] = bonded[n] <= nucleus_max;
+  std::vector<std::vector<long>> faces;
+  // the annulus's inner wall: its skin faces on the nucleus boundary, turned to face the annulus
+  for (const auto& f : solids::boundaryFaces(d.annulus)) {
+    if (!std::all_of(f.nodes.begin(), f.nodes.end(),
+                     [&](int n) { return inner[static_cast<size_t>(n)] != 0; }))
+      continue;
+    faces.push_back({});
+    for (auto it = f.nodes.rbegin(); it != f.nodes.rend(); ++it)
+      faces.back().push_back(d.annulus.node_ids[static_cast<size_t>(*it)]);
+  }
+  // the two endplate caps: the inner ring of the annulus on each plate, counter-clockwise seen
+  // from outside the nucleus (from below for the lower cap: decreasing angle about ez)
+  std::unordered_map<long, size_t> index;
+  for (size_t n = 0; n < d.annulus.numNodes(); ++n) index.emplace(d.annulus.node_ids[n], n);
+  for (int cap = 0; cap < 2; ++cap) {
+    const std::vector<long>& plate = cap == 0 ? d.annulus_lower : d.annulus_upper;
+    const Vec3 centre = cap == 0 ? d.lower_centre : d.upper_centre;
+    std::vector<std::pair<double, long>> ring;
+    for (long id : plate) {
+      const size_t n = index.at(id);
+      if (!inner[n]) continue;
+      const Vec3 r =
+          Vec3(d.annulus.coords[3 * n], d.annulus.coords[3 * n + 1], d.annulus.coords[3 * n + 2]) -
+          centre;
+      const double angle = std::atan2(r.dot(d.ey), r.dot(d.ex));
+      ring.emplace_back(cap == 0 ? -angle : angle, id);
+    }
+    std::sort(ring.begin(), ring.end());
+    faces.push_back({});
+    for (const auto& [a, id] : ring) faces.back().push_back(id);
+  }
+  return faces;
+}
+
 void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& levels, Spec& spec) {
   if (levels.empty()) return;
   const std::string dir = opt.data_dir.string();
@@ -433,7 +475,9 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
                     "must not be negative", fmt::format("{}", hourglass_qh), "QH >= 0");
   const bool one_point = count("one_point_elements") != 0;
   const bool split_sectors = count("annulus_solid_per_sector") != 0;
-  const bool bonded = count("bonded_interface") != 0;
+  const bool fluid_nucleus = count("nucleus_fluid") != 0;
+  // a fluid nucleus replaces the nucleus elements: the annulus keeps its own nodes
+  const bool bonded = count("bonded_interface") != 0 && !fluid_nucleus;
   const bool cervical = count("cervical_annulus") != 0;
   const double vertical_from_deg = par("posterior_vertical_from_deg"),
                deficient_from_deg = par("posterolateral_deficient_from_deg");
@@ -447,6 +491,15 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
   if (cervical && split_sectors)
     throwInputError(model.loc("", "annulus_solid_per_sector"), "fe disc",
                     "annulus_solid_per_sector", "must be 0 with cervical_annulus = 1", "1", "0");
+  if (fluid_nucleus && (cervical || split_sectors))
+    throwInputError(model.loc("", "nucleus_fluid"), "fe disc", "nucleus_fluid",
+                    "needs the annulus as one solid (cervical_annulus = 0 and "
+                    "annulus_solid_per_sector = 0): the cavity's wall must be one closed mesh",
+                    "1", "0, or one annulus solid");
+  if (fluid_nucleus && interface_scale > 0)
+    throwInputError(model.loc("", "interface_penalty_scale"), "fe disc", "interface_penalty_scale",
+                    "must be 0 with nucleus_fluid = 1 (there are no nucleus elements to contact)",
+                    fmt::format("{}", interface_scale), "0");
   if (bonded && interface_scale > 0)
     throwInputError(model.loc("", "interface_penalty_scale"), "fe disc", "interface_penalty_scale",
                     "must be 0 with bonded_interface = 1 (the nucleus and the annulus share their "
@@ -584,8 +637,10 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
       std::vector<solids::MaterialAxes> axes;
       const solids::MaterialParams* material;
     };
-    std::vector<Part> parts{
-        {base + "_nucleus", &d.nucleus, &d.nucleus_lower, &d.nucleus_upper, {}, &nuc}};
+    std::vector<Part> parts;
+    if (!fluid_nucleus)
+      parts.push_back(
+          {base + "_nucleus", &d.nucleus, &d.nucleus_lower, &d.nucleus_upper, {}, &nuc});
     std::vector<DiscSector> sectors;
     std::string anterior_solid = base + "_annulus", posterior_solid = base + "_annulus";
     if (cervical) {
@@ -629,7 +684,7 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
       return ids;
     };
     for (size_t pi = 0; pi < parts.size(); ++pi) {
-      const int part = pi == 0 ? 0 : 1;
+      const int part = parts[pi].material == &nuc ? 0 : 1;
       SolidSpec s;
       s.name = parts[pi].name;
       s.loc = SourceLoc{plates.path(), 1, 1};
@@ -668,6 +723,19 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
         spec.ties.push_back(t);
       }
     }
+    if (fluid_nucleus) {
+      // the nucleus as a fluid in the cavity bounded by the annulus's inner wall and the plates
+      FluidCavitySpec fc;
+      fc.name = base + "_nucleus";
+      fc.loc = model.loc("", "nucleus_fluid");
+      for (const auto& face : nucleusCavityFaces(d)) {
+        fc.faces.push_back({});
+        for (long id : face) fc.faces.back().push_back(fmt::format("{}_annulus.{}", base, id));
+      }
+      fc.bulk_modulus = nucleus_bulk_scale * mat.num("nucleus", "bulk_modulus_Pa");
+      fc.density = mat.num("nucleus", "density_kg_per_m3");
+      spec.fluid_cavities.push_back(std::move(fc));
+    }
     if (interface_scale > 0) {
       NodeSetSpec ns;
       ns.name = base + "_nucleus_interface";
@@ -703,11 +771,25 @@ void buildFeDiscs(const HeadNeckOptions& opt, const std::vector<std::string>& le
         ch.kind = ChannelKind::Solid;
         ch.element = base + solid;
         ch.quantity = quantity;
+        if (fluid_nucleus && std::string(solid) == "_nucleus") {
+          ch.kind = ChannelKind::FluidCavity;  // the fluid's stored energy
+          ch.quantity = "energy";
+        }
+        spec.channels.push_back(ch);
+      }
+      if (fluid_nucleus) {
+        ChannelSpec ch;  // intradiscal pressure (Pa)
+        ch.name = base + "_nucleus_pressure";
+        ch.loc = opt.loc;
+        ch.kind = ChannelKind::FluidCavity;
+        ch.element = base + "_nucleus";
+        ch.quantity = "pressure";
         spec.channels.push_back(ch);
       }
       if (ms_dynamic && ms_dt > 0)
         for (const char* part : {"_nucleus", "_annulus"}) {
           if (split_sectors && std::string(part) == "_annulus") continue;
+          if (fluid_nucleus && std::string(part) == "_nucleus") continue;
           ChannelSpec ch;  // kg added to the part during the run (dynamic mass scaling)
           ch.name = base + part + "_added_mass";
           ch.loc = opt.loc;

@@ -9,11 +9,13 @@
 // data/human/head_neck/discs/fe_disc_model.csv. C0-C1 and C1-C2 have no disc and keep their
 // joints. See docs/model/fe-discs.md.
 //
-// Per level `L` ("C4-C5") the builder adds: solids `disc_<L>_nucleus` and `disc_<L>_annulus`
-// (with `bonded_interface = 1` the annulus shares the nucleus's interface nodes: one mesh of two
-// materials, SolidSpec::nodes_of; else separate nodes, optionally a penalty contact of the
-// nucleus's lateral surface against the annulus), node sets and ties of their endplate faces to
-// the two vertebrae, and
+// Per level `L` ("C4-C5") the builder adds: the solid `disc_<L>_annulus` and, with
+// `nucleus_fluid = 1` (the default), the fluid cavity `disc_<L>_nucleus` bounded by the annulus's
+// inner wall and the two endplates (nucleusCavityFaces; channel disc_<L>_nucleus_pressure, Pa);
+// with `nucleus_fluid = 0` the solid `disc_<L>_nucleus` instead (with `bonded_interface = 1` the
+// annulus shares the nucleus's interface nodes: one mesh of two materials, SolidSpec::nodes_of;
+// else separate nodes, optionally a penalty contact of the nucleus's lateral surface against the
+// annulus); node sets and ties of the endplate faces to the two vertebrae, and
 // (with `channels`) the channels disc_<L>_annulus_energy (J; with cervical_annulus: of the
 // oblique crescent `disc_<L>_annulus`, the load-bearing part), disc_<L>_nucleus_energy (J) and
 // disc_<L>_von_mises_anterior / _posterior (Pa, annulus, mid-height outer ring; the posterior
@@ -116,6 +118,12 @@ int cervicalAnnulusRegion(int sector, int sectors, double vertical_from_deg,
 /// the order of `d.annulus.node_ids`, ids 1..n) the nucleus's id where the two meshes have a node
 /// at the same place (the interface), else a new id after the nucleus's largest.
 std::vector<long> bondedAnnulusIds(const DiscMesh& d);
+
+/// The boundary of the nucleus as faces over annulus node ids, counter-clockwise seen from the
+/// annulus (outward from the nucleus): the annulus's inner wall (its skin faces on the nucleus
+/// boundary, reversed) and the two endplate caps (the inner ring of annulus nodes on each plate,
+/// one polygon each). A closed surface: the fluid nucleus's cavity (nucleus_fluid = 1).
+std::vector<std::vector<long>> nucleusCavityFaces(const DiscMesh& d);
 
 /// Small-strain shear and bulk moduli (Pa) of the LS-DYNA Hill foam
 /// W = sum_j C_j/b_j (l1^b_j + l2^b_j + l3^b_j - 3 + (J^(-n b_j) - 1)/n):

@@ -55,6 +55,11 @@ nlohmann::json makeSummary(const Model& m, const RunResult& r) {
     j["solids"]["added_mass_during_run_fraction"] = ms > 0 ? r.added_mass_during_run / ms : 0.0;
     for (size_t b = 0; b < r.added_mass_per_solid.size() && b < j["solids"]["blocks"].size(); ++b)
       j["solids"]["blocks"][b]["added_mass_during_run"] = r.added_mass_per_solid[b];
+    for (size_t c = 0; c < r.cavity_extremes.size() && c < j["solids"]["fluid_cavities"].size();
+         ++c) {
+      j["solids"]["fluid_cavities"][c]["peak_pressure_Pa"] = r.cavity_extremes[c].peak_pressure;
+      j["solids"]["fluid_cavities"][c]["min_volume_m3"] = r.cavity_extremes[c].min_volume;
+    }
   }
   j["wall_seconds"] = r.wall_seconds;
   j["start_time"] = m.sim.start_time;
@@ -136,10 +141,19 @@ nlohmann::json solidsInfo(const Model& m) {
   json contacts = json::array();
   for (const auto& c : m.solids.contacts)
     contacts.push_back({{"name", c.name}, {"slave_nodes", c.slaves.size()}});
+  json cavities = json::array();
+  for (const auto& c : m.solids.cavities)
+    cavities.push_back({{"name", c.name},
+                        {"faces", c.surface.numFaces()},
+                        {"nodes", c.nodes.size()},
+                        {"V0_m3", c.V0},
+                        {"bulk_modulus_Pa", c.bulk_modulus},
+                        {"fluid_mass_kg", c.fluid_mass}});
   double mass = 0;
   for (const auto& b : m.solids.blocks) mass += b.mass;
   return {{"blocks", blocks},
           {"contacts", contacts},
+          {"fluid_cavities", cavities},
           {"mass", mass},
           {"added_mass", m.solids.added_mass},
           {"added_mass_fraction", mass > 0 ? m.solids.added_mass / mass : 0.0},

@@ -248,6 +248,8 @@ void readSimulation(TableReader& r, Spec& spec) {
   s.damping = r.number("damping", 0.0, Range::nonNegative());
   s.settle_kinetic = r.choice("settle_method", {"viscous", "kinetic"}, "viscous") == "kinetic";
   s.settle_end = r.number("settle_end", 0.0, Range::closed(s.start_time, 0.0));
+  s.settle_activation_ramp =
+      r.number("settle_activation_ramp", 0.0, Range::closed(0.0, s.settle_end - s.start_time));
   r.finish();
 }
 
@@ -783,6 +785,7 @@ void readChannel(TableReader& r, Spec& spec) {
       {"element_sum", ChannelKind::ElementSum},
       {"solid", ChannelKind::Solid},
       {"contact", ChannelKind::Contact},
+      {"fluid_cavity", ChannelKind::FluidCavity},
   };
   std::vector<std::string> names;
   for (const auto& k : kinds) names.push_back(k.first);
@@ -851,6 +854,10 @@ void readChannel(TableReader& r, Spec& spec) {
       c.element = r.string("contact");
       c.quantity = r.string("quantity");
       c.component = r.string("component", "magnitude");
+      break;
+    case ChannelKind::FluidCavity:
+      c.element = r.string("cavity");
+      c.quantity = r.string("quantity");
       break;
     case ChannelKind::Constant:
       break;

@@ -63,6 +63,10 @@ const std::vector<KeyDecl>& keyTable() {
        "bucket-search box inflation (default: a tenth of the mean segment size)"},
       {"contact.search", "release_depth", "-", Range::positive(), 0.5,
        "penetrations deeper than this x sqrt(segment area) are released"},
+      {"fluid_cavity", "bulk_modulus", "Pa", Range::positive(), kNoDefault,
+       "K of the hydraulic fluid: p = K ln(V0 / V), V0 the enclosed volume at t0"},
+      {"fluid_cavity", "density", "kg/m^3", Range::nonNegative(), 0.0,
+       "fluid mass density x V0, lumped onto the surface nodes by area"},
   };
   return t;
 }
@@ -544,6 +548,40 @@ void readContact(TableReader& r, Spec& spec) {
   spec.contacts.push_back(std::move(c));
 }
 
+void readFluidCavity(TableReader& r, Spec& spec) {
+  FluidCavitySpec c;
+  c.loc = r.loc();
+  c.name = r.string("name");
+  r.setName(c.name);
+  const std::string solid = r.string("solid", "");
+  c.bulk_modulus = declNumber(r, "fluid_cavity", "bulk_modulus");
+  c.density = declNumber(r, "fluid_cavity", "density");
+  for (const auto& row : arrayOf(r, "faces")) {
+    const toml::array* a = row.as_array();
+    if (!a || a->size() < 3)
+      r.failAt(row,
+               solid.empty() ? "each face must be an array of 3 or more node names"
+                             : "each face must be an array of 3 or more node ids",
+               tomlValueStr(row));
+    std::vector<std::string> face;
+    for (const auto& n : *a) {
+      if (!solid.empty()) {
+        face.push_back(fmt::format("{}.{}", solid, asInteger(r, n, "a node id")));
+      } else if (const auto* str = n.as_string()) {
+        face.push_back(str->get());
+      } else {
+        r.failAt(n, "a node name must be a string (or give 'solid' and node ids)",
+                 fmt::format("{} {}", tomlType(n), tomlValueStr(n)));
+      }
+    }
+    c.faces.push_back(std::move(face));
+    c.face_locs.push_back(r.ctx().locOf(row));
+  }
+  if (c.faces.empty()) r.fail("faces", "is empty");
+  r.finish();
+  spec.fluid_cavities.push_back(std::move(c));
+}
+
 }  // namespace
 
 void readSolidSections(TableReader& root, Spec& spec) {
@@ -562,6 +600,10 @@ void readSolidSections(TableReader& root, Spec& spec) {
   for (const toml::table* t : root.tables("contact")) {
     TableReader r(*t, root.ctx(), "contact");
     readContact(r, spec);
+  }
+  for (const toml::table* t : root.tables("fluid_cavity")) {
+    TableReader r(*t, root.ctx(), "fluid cavity");
+    readFluidCavity(r, spec);
   }
 }
 

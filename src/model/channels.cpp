@@ -233,7 +233,10 @@ void compileChannels(const Spec& spec, Model& m, const NameTable& names) {
         break;
       }
       case ChannelKind::Solid:
-      case ChannelKind::Contact: q = compileSolidChannel(c, m, names, cc); break;
+      case ChannelKind::Contact:
+      case ChannelKind::FluidCavity:
+        q = compileSolidChannel(c, m, names, cc);
+        break;
       case ChannelKind::Constant: break;
     }
     // output unit

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "contact/penalty.hpp"
+#include "forces/fluid_cavities.hpp"
 
 namespace necksim {
 namespace {
@@ -160,7 +161,7 @@ double bulkModulus(const solids::MaterialParams& p) {
 
 bool hasSolids(const Spec& spec) {
   return !spec.solids.empty() || !spec.node_sets.empty() || !spec.ties.empty() ||
-         !spec.contacts.empty();
+         !spec.contacts.empty() || !spec.fluid_cavities.empty();
 }
 
 // ---------------------------------------------------------------------------- stage 1 ------
@@ -351,6 +352,80 @@ Spec expandSolids(const Spec& in, SolidPrep& prep) {
       }
       out.nodes.push_back(std::move(ns_));
     }
+  }
+
+  // --- fluid cavities: resolve and check the surfaces, lump the fluid mass ----------------------
+  std::unordered_map<std::string, int> node_index;
+  if (!in.fluid_cavities.empty())
+    for (size_t n = 0; n < out.nodes.size(); ++n)
+      node_index.emplace(out.nodes[n].name, static_cast<int>(n));
+  std::set<std::string> cavity_names;
+  for (const FluidCavitySpec& fc : in.fluid_cavities) {
+    if (fc.name.empty()) throwInputError(fc.loc, "fluid cavity", "", "has no name");
+    if (!cavity_names.insert(fc.name).second)
+      throwInputError(fc.loc, "fluid cavity", fc.name, "name is used twice");
+    std::vector<int> nodes;              // spec-node indices
+    std::unordered_map<int, int> local;  // spec-node index -> local
+    solids::CavitySurface surf;
+    for (size_t f = 0; f < fc.faces.size(); ++f) {
+      const SourceLoc& floc = f < fc.face_locs.size() ? fc.face_locs[f] : fc.loc;
+      std::vector<int> face;
+      for (const std::string& name : fc.faces[f]) {
+        auto it = node_index.find(name);
+        if (it == node_index.end())
+          throwInputError(floc, "fluid cavity", fc.name,
+                          fmt::format("face {} names node '{}', which does not exist", f + 1, name),
+                          {}, "a [[node]] name or \"<solid>.<node id>\"");
+        auto [lt, added] = local.emplace(it->second, static_cast<int>(nodes.size()));
+        if (added) nodes.push_back(it->second);
+        face.push_back(lt->second);
+      }
+      surf.addFace(face);
+    }
+    if (const auto defect = solids::checkClosedSurface(surf)) {
+      auto name = [&](int l) {
+        return out.nodes[static_cast<size_t>(nodes[static_cast<size_t>(l)])].name;
+      };
+      const std::string msg = defect->describe(name);
+      const size_t f = static_cast<size_t>(defect->face);
+      throwInputError(f < fc.face_locs.size() ? fc.face_locs[f] : fc.loc, "fluid cavity", fc.name,
+                      fmt::format("face {} {}", f + 1, msg), {},
+                      "a closed surface: every edge shared by two faces that run it in opposite "
+                      "directions (nodes counter-clockwise seen from outside)");
+    }
+    std::vector<Vec3> x(nodes.size());
+    for (size_t l = 0; l < nodes.size(); ++l)
+      x[l] = out.nodes[static_cast<size_t>(nodes[l])].position;
+    const double V0 = solids::cavityVolume(surf, x);
+    if (!(V0 > 0))
+      throwInputError(fc.loc, "fluid cavity", fc.name,
+                      fmt::format("encloses a volume of {:.6g} m^3 at t0", V0), {},
+                      "faces whose nodes run counter-clockwise seen from outside (a positive "
+                      "volume); reverse every face's node order");
+    // fluid mass by area: each face's share to its nodes in equal parts
+    std::vector<double> share(nodes.size(), 0.0);
+    double area = 0;
+    for (size_t f = 0; f < surf.numFaces(); ++f) {
+      const int b = surf.offsets[f], e = surf.offsets[f + 1], n = e - b;
+      Vec3 c = Vec3::Zero();
+      for (int k = b; k < e; ++k) c += x[static_cast<size_t>(surf.nodes[static_cast<size_t>(k)])];
+      c /= n;
+      double af = 0;
+      for (int k = 0; k < n; ++k)
+        af +=
+            0.5 *
+            (x[static_cast<size_t>(surf.nodes[static_cast<size_t>(b + k)])] - c)
+                .cross(x[static_cast<size_t>(surf.nodes[static_cast<size_t>(b + (k + 1) % n)])] - c)
+                .norm();
+      for (int k = b; k < e; ++k)
+        share[static_cast<size_t>(surf.nodes[static_cast<size_t>(k)])] += af / n;
+      area += af;
+    }
+    for (size_t l = 0; l < nodes.size(); ++l)
+      out.nodes[static_cast<size_t>(nodes[l])].mass += fc.density * V0 * share[l] / area;
+    prep.cavity_nodes.push_back(std::move(nodes));
+    prep.cavity_surface.push_back(std::move(surf));
+    prep.cavity_V0.push_back(V0);
   }
 
   // --- motions and loads on node sets ----------------------------------------------------------
@@ -683,6 +758,31 @@ void compileSolids(CompileContext& ctx, SolidPrep& prep) {
     T.contacts.push_back(std::move(ci));
   }
   T.relinkCurves();
+
+  // --- fluid cavities ----------------------------------------------------------------------------
+  for (size_t k = 0; k < spec.fluid_cavities.size(); ++k) {
+    const FluidCavitySpec& fs = spec.fluid_cavities[k];
+    ctx.names.add(fs.name, fs.loc, "fluid cavity",
+                  EntityRef{EntityKind::FluidCavity, static_cast<int>(k)});
+    FluidCavity c;
+    c.name = fs.name;
+    c.loc = fs.loc;
+    c.surface = std::move(prep.cavity_surface[k]);
+    c.nodes = std::move(prep.cavity_nodes[k]);
+    c.bulk_modulus = fs.bulk_modulus;
+    c.V0 = prep.cavity_V0[k];
+    c.fluid_mass = fs.density * c.V0;
+    // stable step at t0
+    std::vector<Vec3> x(c.nodes.size()), g(c.nodes.size());
+    for (size_t l = 0; l < c.nodes.size(); ++l) x[l] = m.nodes.x0[static_cast<size_t>(c.nodes[l])];
+    solids::cavityVolume(c.surface, x, g);
+    std::vector<Mat3> R0(m.bodies.size());
+    for (size_t b = 0; b < m.bodies.size(); ++b) R0[b] = m.bodies.q0[b].toRotationMatrix();
+    c.dt0 = solids::fluidCavityStableStep(
+        c.bulk_modulus, c.V0,
+        forces::cavityMobility(m, c, g, m.nodes.x0, m.nodes.inv_mass, m.bodies.x0, R0));
+    T.cavities.push_back(std::move(c));
+  }
 }
 
 // ------------------------------------------------------------------------------ channels ------
@@ -690,6 +790,27 @@ units::Quantity compileSolidChannel(const ChannelSpec& c, Model& m, const NameTa
                                     CompiledChannel& cc) {
   using Q = units::Quantity;
   const EntityRef* e = names.find(c.element);
+  if (c.kind == ChannelKind::FluidCavity) {
+    if (!e || e->kind != EntityKind::FluidCavity)
+      throwInputError(c.loc, "channel", c.name,
+                      fmt::format("fluid cavity '{}' is unknown", c.element), {},
+                      fmt::format("the name of a [[fluid_cavity]]{}", names.suggest(c.element)));
+    static const std::vector<std::pair<std::string, Q>> q = {{"pressure", Q::Pressure},
+                                                             {"volume", Q::Volume},
+                                                             {"relative_volume", Q::Dimensionless},
+                                                             {"energy", Q::Energy},
+                                                             {"time_step", Q::Time}};
+    cc.element_index = e->index;
+    for (size_t k = 0; k < q.size(); ++k)
+      if (q[k].first == c.quantity) {
+        cc.element_quantity = static_cast<int>(k);
+        return q[k].second;
+      }
+    std::string list;
+    for (const auto& [n, k] : q) list += (list.empty() ? "" : ", ") + n;
+    throwInputError(c.loc, "channel", c.name,
+                    fmt::format("a fluid cavity has no quantity '{}'", c.quantity), {}, list);
+  }
   if (c.kind == ChannelKind::Contact) {
     if (!e || e->kind != EntityKind::Contact)
       throwInputError(c.loc, "channel", c.name, fmt::format("contact '{}' is unknown", c.element),
@@ -827,6 +948,14 @@ void initSolidsState(const Model& m, State& s) {
       cs.f_all.assign(3 * m.nodes.size(), 0.0);
     cs.f_prev.assign(3 * T.contacts[c].involved.size(), 0.0);
     cs.dt = T.contacts[c].dt0;
+  }
+  s.solids.cavities.resize(T.cavities.size());
+  for (size_t k = 0; k < T.cavities.size(); ++k) {
+    FluidCavityState& cs = s.solids.cavities[k];
+    cs.volume = cs.min_volume = T.cavities[k].V0;
+    cs.x.assign(T.cavities[k].nodes.size(), Vec3::Zero());
+    cs.gradient.assign(T.cavities[k].nodes.size(), Vec3::Zero());
+    cs.dt = T.cavities[k].dt0;
   }
   s.solids.refreshStep();
 }

@@ -6,8 +6,10 @@
 //     NodeSpec "<solid>.<node id>" with the lumped mass of its elements (plus mass scaling);
 //     tied node sets get their body (so compile() adds their mass and inertia to it); the
 //     vertices of rigid contact surfaces become massless nodes tied to their body; [[motion]]s
-//     and [[load]]s whose target is a node set are expanded to one per node.
-//  2. compileSolids() (after the discrete elements): element blocks, contact interfaces, names.
+//     and [[load]]s whose target is a node set are expanded to one per node; fluid cavities'
+//     surfaces are resolved and checked (closed, outward) and their fluid mass joins the nodes.
+//  2. compileSolids() (after the discrete elements): element blocks, contact interfaces, fluid
+//     cavities, names.
 #include <map>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include "model/compile_context.hpp"
 #include "model/spec.hpp"
 #include "model/state.hpp"
+#include "solids/fluid_cavity.hpp"
 
 namespace necksim {
 
@@ -28,6 +31,10 @@ struct SolidPrep {
   std::vector<std::vector<int>> set_nodes;     // per node set: spec-node indices
   std::map<std::string, int> solid_index, set_index;
   std::vector<int> surface_base;  // per contact: first vertex node (Surface), else -1
+  // per fluid cavity: its nodes (spec-node indices), faces over them, volume at t0 (m^3)
+  std::vector<std::vector<int>> cavity_nodes;
+  std::vector<solids::CavitySurface> cavity_surface;
+  std::vector<double> cavity_V0;
 };
 
 /// Whether the Spec has anything for this module.

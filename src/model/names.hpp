@@ -11,7 +11,7 @@
 
 namespace necksim {
 
-enum class EntityKind { Body, Node, Site, Element, Motion, Solid, NodeSet, Contact };
+enum class EntityKind { Body, Node, Site, Element, Motion, Solid, NodeSet, Contact, FluidCavity };
 
 struct EntityRef {
   EntityKind kind;

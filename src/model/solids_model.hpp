@@ -17,6 +17,7 @@
 #include "core/curve.hpp"
 #include "core/error.hpp"
 #include "core/math.hpp"
+#include "solids/fluid_cavity.hpp"
 #include "solids/hex8.hpp"
 
 namespace necksim {
@@ -80,14 +81,29 @@ struct ContactInterface {
   std::string dt0_what;              // "contact 'c' (node block.12)"
 };
 
+/// One [[fluid_cavity]] (solids/fluid_cavity.hpp).
+struct FluidCavity {
+  std::string name;
+  SourceLoc loc;
+  solids::CavitySurface surface;  // faces over local indices into `nodes`
+  std::vector<int> nodes;         // global node indices (local -> global)
+  double bulk_modulus = 0.0;      // Pa
+  double V0 = 0.0;                // m^3, enclosed at t0
+  double fluid_mass = 0.0;        // kg, density x V0 (lumped onto `nodes`)
+  double dt0 = 0.0;               // s, stable step of the pressure mode at t0
+};
+
 struct SolidsTable {
   std::vector<SolidBlock> blocks;
   std::vector<ContactInterface> contacts;
+  std::vector<FluidCavity> cavities;
   std::vector<LoadCurve>
       contact_curves;                // force-penetration curves (PenaltyParams point into this)
   std::vector<double> contact_mass;  // (n_nodes) kg: node mass, or the body mass of a tied node
   double added_mass = 0.0;           // kg, total of mass scaling
-  [[nodiscard]] bool empty() const { return blocks.empty() && contacts.empty(); }
+  [[nodiscard]] bool empty() const {
+    return blocks.empty() && contacts.empty() && cavities.empty();
+  }
 
   SolidsTable() = default;
   SolidsTable(SolidsTable&&) noexcept = default;
@@ -96,6 +112,7 @@ struct SolidsTable {
   SolidsTable(const SolidsTable& o)
       : blocks(o.blocks),
         contacts(o.contacts),
+        cavities(o.cavities),
         contact_curves(o.contact_curves),
         contact_mass(o.contact_mass),
         added_mass(o.added_mass) {
@@ -152,9 +169,19 @@ struct ContactState {
   double dt = 0.0;                                             // s, current penalty stable step
 };
 
+struct FluidCavityState {
+  double volume = 0.0;                           // m^3
+  double pressure = 0.0;                         // Pa
+  double peak_pressure = 0.0, min_volume = 0.0;  // Pa, m^3: extremes so far
+  double stored = 0.0;                           // J, fluid energy W(V) of the last evaluation
+  double dt = 0.0;                               // s, current stable step of the pressure mode
+  std::vector<Vec3> x, gradient;                 // (nodes) scratch: positions, dV/dx
+};
+
 struct SolidsState {
   std::vector<SolidBlockState> blocks;
   std::vector<ContactState> contacts;
+  std::vector<FluidCavityState> cavities;
   double dt = 0.0;          // s, smallest current step of blocks and contacts (inf if none)
   double regular_dt = 0.0;  // s, step between outputs after the last reduction (0: the chosen step)
   int dt_reductions = 0;    // times the runner lowered the step for the solids
@@ -164,11 +191,12 @@ struct SolidsState {
   int collapsed_block = -1, collapsed_element = -1;
   double collapsed_dt = 0.0;  // s, its material step then
 
-  /// Sets dt to the smallest current step of the blocks and contacts (inf if none).
+  /// Sets dt to the smallest current step of the blocks, contacts and cavities (inf if none).
   void refreshStep() {
     dt = std::numeric_limits<double>::infinity();
     for (const auto& b : blocks) dt = std::min(dt, b.dt);
     for (const auto& c : contacts) dt = std::min(dt, c.dt);
+    for (const auto& c : cavities) dt = std::min(dt, c.dt);
   }
 };
 

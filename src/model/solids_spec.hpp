@@ -1,7 +1,7 @@
 #pragma once
 // Spec entities of the continuum part of a scenario: hexahedral solids, node sets, ties of node
-// sets to rigid bodies, and penalty contacts (read by io/scenario_solids.cpp, compiled by
-// model/compile_solids.cpp). Units are SI throughout (meshes are converted when read).
+// sets to rigid bodies, penalty contacts and fluid cavities (read by io/scenario_solids.cpp,
+// compiled by model/compile_solids.cpp). Units are SI throughout (meshes are converted when read).
 #include <array>
 #include <optional>
 #include <string>
@@ -99,6 +99,19 @@ struct ContactSpec {
   int search_interval = 100;            // steps
   std::optional<double> search_margin;  // m; default: a tenth of the mean segment size
   double release_depth = 0.5;
+};
+
+/// [[fluid_cavity]]: a closed surface of faces over engine nodes (solid nodes "<solid>.<id>" or
+/// [[node]]s) enclosing a fluid of bulk modulus K at a uniform pressure p = K ln(V0 / V), V0 the
+/// enclosed volume at t0 (solids/fluid_cavity.hpp). Its mass (density x V0) is lumped onto the
+/// surface nodes in proportion to their area.
+struct FluidCavitySpec {
+  std::string name;
+  SourceLoc loc;
+  std::vector<std::vector<std::string>> faces;  // node names, counter-clockwise seen from outside
+  std::vector<SourceLoc> face_locs;             // (faces) or empty
+  double bulk_modulus = 0.0;                    // Pa
+  double density = 0.0;                         // kg/m^3
 };
 
 }  // namespace necksim

@@ -228,6 +228,7 @@ enum class ChannelKind {
   ElementSum,     // sum of one quantity over several elements
   Solid,          // a hexahedral solid: element stress or block totals
   Contact,        // a contact interface: force, penetration, energies
+  FluidCavity,    // a fluid cavity: pressure, volume, energy
   Constant        // internal: fixed value (tests)
 };
 
@@ -267,6 +268,14 @@ struct SimulationSpec {
       false;  // kinetic damping before t = 0: velocities zeroed at each kinetic-energy peak
   double settle_end =
       0.0;  // s: settling (damping) ends here (<= 0; e.g. before a slope-sled release)
+  // s: muscle activations rise linearly from 0 at start_time to their value at start_time + this
+  // (within the settling), so the muscles load the model gradually (0: in full from the start)
+  double settle_activation_ramp = 0.0;
+  /// The factor of every muscle's activation at time t (s): the settling ramp, else 1.
+  [[nodiscard]] double activationRamp(double t) const {
+    if (!(settle_activation_ramp > 0) || t >= start_time + settle_activation_ramp) return 1.0;
+    return t <= start_time ? 0.0 : (t - start_time) / settle_activation_ramp;
+  }
   SourceLoc dt_loc;
 };
 
@@ -307,6 +316,7 @@ struct Spec {
   std::vector<NodeSetSpec> node_sets;
   std::vector<TieSpec> ties;
   std::vector<ContactSpec> contacts;
+  std::vector<FluidCavitySpec> fluid_cavities;
 };
 
 }  // namespace necksim

@@ -5,6 +5,7 @@
 
 #include "dynamics/integrator.hpp"
 #include "dynamics/kinematics.hpp"
+#include "forces/fluid_cavities.hpp"
 #include "forces/solid_blocks.hpp"
 #include "run/adaptive_step.hpp"
 #include "sensors/sensors.hpp"
@@ -21,6 +22,10 @@ std::string culprit(const Model& m, const State& s, bool* nonfinite) {
       !hex.empty()) {  // an inverted hexahedron is the cause
     *nonfinite = true;
     return hex;
+  }
+  if (std::string cavity = forces::cavityCulprit(m, s); !cavity.empty()) {
+    *nonfinite = true;
+    return cavity;
   }
   for (size_t i = 0; i < m.bodies.size(); ++i)
     if (!s.body_x[i].allFinite() || !s.body_v[i].allFinite() || !s.body_w[i].allFinite() ||
@@ -312,6 +317,8 @@ RunResult run(const Model& m, State& s, const RunOptions& opt) {
   r.dt_reductions = s.solids.dt_reductions;
   r.added_mass_during_run = s.solids.added_mass;
   for (const auto& bs : s.solids.blocks) r.added_mass_per_solid.push_back(bs.added_mass);
+  for (const auto& cs : s.solids.cavities)
+    r.cavity_extremes.push_back({cs.peak_pressure, cs.min_volume});
   r.final_relative_error = s.energy.scale > 0 ? std::abs(s.energy.error()) / s.energy.scale : 0.0;
   r.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_wall0).count();

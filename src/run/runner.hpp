@@ -31,6 +31,10 @@ struct RunResult {
       dt_min_controlling;  // what set it then ("hex 12 of solid 'b'"); empty: the initial step's
   double added_mass_during_run = 0;  // kg, by dynamic mass scaling ([solid.mass_scaling] dynamic)
   std::vector<double> added_mass_per_solid;  // kg, the same per solid block
+  struct CavityExtremes {
+    double peak_pressure = 0, min_volume = 0;  // Pa, m^3 over the run (fluid cavities)
+  };
+  std::vector<CavityExtremes> cavity_extremes;  // per fluid cavity
   double wall_seconds = 0;
   EnergyState energy;  // at the end
   double final_relative_error = 0;

@@ -193,7 +193,10 @@ void evaluate(const Model& m, const State& s, std::span<double> out) {
         break;
       }
       case ChannelKind::Solid:
-      case ChannelKind::Contact: v = solidChannelValue(m, s, ch); break;
+      case ChannelKind::Contact:
+      case ChannelKind::FluidCavity:
+        v = solidChannelValue(m, s, ch);
+        break;
       case ChannelKind::Constant: v = 0; break;
     }
     out[c] = v * ch.factor;

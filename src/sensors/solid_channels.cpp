@@ -38,6 +38,21 @@ double solidChannelValue(const Model& m, const State& s, const CompiledChannel& 
         return c.work - (c.stored + c.friction_dissipated + c.damping_dissipated);
     }
   }
+  if (ch.kind == ChannelKind::FluidCavity) {
+    const FluidCavityState& c = s.solids.cavities[idx];
+    switch (ch.element_quantity) {
+      case 0:
+        return c.pressure;
+      case 1:
+        return c.volume;
+      case 2:
+        return c.volume / m.solids.cavities[idx].V0;
+      case 3:
+        return c.stored;
+      default:
+        return c.dt;
+    }
+  }
   const SolidBlock& B = m.solids.blocks[idx];
   const SolidBlockState& bs = s.solids.blocks[idx];
   if (ch.sub_index >= 0) {

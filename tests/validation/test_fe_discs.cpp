@@ -21,6 +21,7 @@
 
 #include "io/scenario_reader.hpp"
 #include "model/compile.hpp"
+#include "run/runner.hpp"
 #include "run/segment_study.hpp"
 #include "solids/hex8.hpp"
 #include "support/scenario.hpp"
@@ -29,9 +30,11 @@ using namespace necksim;
 
 namespace {
 // A copy of data/human/head_neck (in the temp folder `name`) whose discs/fe_disc_model.csv has
-// the row `key,from,` changed to `key,to,`.
-std::string dataDirWith(const std::string& name, const std::string& key, const std::string& from,
-                        const std::string& to) {
+// each row `key,from,` changed to `key,to,`.
+struct RowChange {
+  std::string key, from, to;
+};
+std::string dataDirWith(const std::string& name, const std::vector<RowChange>& changes) {
   namespace fs = std::filesystem;
   const fs::path src = fs::path(test::sourceDir()) / "data" / "human" / "head_neck";
   const fs::path dst = fs::temp_directory_path() / name;
@@ -42,17 +45,22 @@ std::string dataDirWith(const std::string& name, const std::string& key, const s
   std::stringstream text;
   text << in.rdbuf();
   std::string s = text.str();
-  const std::string row = "\n" + key + "," + from + ",";
-  const auto at = s.find(row);
-  if (at == std::string::npos)
-    throw std::runtime_error("no " + row.substr(1) + " in " + csv.string());
-  s.replace(at, row.size(), "\n" + key + "," + to + ",");
+  for (const auto& [key, from, to] : changes) {
+    const std::string row = "\n" + key + "," + from + ",";
+    const auto at = s.find(row);
+    if (at == std::string::npos)
+      throw std::runtime_error("no " + row.substr(1) + " in " + csv.string());
+    s.replace(at, row.size(), "\n" + key + "," + to + ",");
+  }
   std::ofstream(csv) << s;
   return dst.string();
 }
 
+// the cervical annulus regions need the hexahedral nucleus (the fluid's cavity wall must be one
+// annulus solid)
 std::string cervicalDataDir() {
-  return dataDirWith("necksim_head_neck_cervical_annulus", "cervical_annulus", "0", "1");
+  return dataDirWith("necksim_head_neck_cervical_annulus",
+                     {{"cervical_annulus", "0", "1"}, {"nucleus_fluid", "1", "0"}});
 }
 
 // C4-C5 of scenarios/segments-fe-discs.toml with the CI probe's 0.05 s ramp: the rotation at
@@ -85,19 +93,25 @@ TEST(FeDiscs, ModelWithFeDiscsHasSixTiedDiscsOfTissueMass) {
   const Spec fe = io::readScenario(test::sourceDir() + "/scenarios/rear-stemper-1.8.toml",
                                    {"head_neck.discs=\"fe\""});
   EXPECT_TRUE(lumped.solids.empty());
-  // per level C2-C3 ... C7-T1: the nucleus and the annulus, both faces of each tied
-  EXPECT_EQ(fe.solids.size(), 6u * 2u);
-  EXPECT_EQ(fe.ties.size(), 6u * 2u * 2u);
-  // with the cervical annulus regions (Mercer & Bogduk 1999): nucleus, oblique crescent,
-  // posterior vertical fibres, posterolateral matrix
+  // per level C2-C3 ... C7-T1: the annulus, both faces tied, and the fluid nucleus in its cavity
+  EXPECT_EQ(fe.solids.size(), 6u);
+  EXPECT_EQ(fe.fluid_cavities.size(), 6u);
+  EXPECT_EQ(fe.ties.size(), 6u * 2u);
+  for (const auto& s : fe.solids) {
+    EXPECT_NE(s.name.find("_annulus"), std::string::npos) << s.name;
+    EXPECT_TRUE(s.nodes_of.empty()) << s.name;  // its own nodes: no nucleus mesh to share
+  }
+  // with the hexahedral nucleus and the cervical annulus regions (Mercer & Bogduk 1999):
+  // nucleus, oblique crescent, posterior vertical fibres, posterolateral matrix; the annulus
+  // parts share the nucleus's nodes (bonded: one mesh per disc, several materials)
   const Spec cervical = io::readScenario(
       test::sourceDir() + "/scenarios/rear-stemper-1.8.toml",
       {"head_neck.discs=\"fe\"", "head_neck.data_dir=\"" + cervicalDataDir() + "\""});
   EXPECT_EQ(cervical.solids.size(), 6u * 4u);
-  // bonded: the annulus parts share the nucleus's nodes (one mesh per disc, two materials)
-  for (size_t i = 0; i < fe.solids.size(); ++i) {
-    const bool nucleus = fe.solids[i].name.find("_nucleus") != std::string::npos;
-    EXPECT_EQ(fe.solids[i].nodes_of.empty(), nucleus) << fe.solids[i].name;
+  EXPECT_TRUE(cervical.fluid_cavities.empty());
+  for (const auto& s : cervical.solids) {
+    const bool nucleus = s.name.find("_nucleus") != std::string::npos;
+    EXPECT_EQ(s.nodes_of.empty(), nucleus) << s.name;
   }
   // the disc bushings are gone (C0-C1 and C1-C2 keep theirs)
   EXPECT_EQ(lumped.bushings.size() - fe.bushings.size(), 6u);
@@ -113,12 +127,23 @@ TEST(FeDiscs, ModelWithFeDiscsHasSixTiedDiscsOfTissueMass) {
     }
     EXPECT_NEAR(s.material.density, 1000.0, 1e-9) << s.name;  // VIVA+ (disc_continuum_material.csv)
   }
+  const Model m = compile(fe);
+  const Model ml = compile(lumped);
+  ASSERT_EQ(m.solids.cavities.size(), 6u);
+  double nucleus_volume = 0;
+  for (const auto& c : m.solids.cavities) {
+    nucleus_volume += c.V0;
+    EXPECT_NEAR(c.fluid_mass, 1000.0 * c.V0, 1e-12) << c.name;  // VIVA+ nucleus density
+    EXPECT_NEAR(c.bulk_modulus, 1.72e9, 1.0) << c.name;         // VIVA+ nucleus bulk modulus
+  }
+  // the nucleus is nucleus_area_fraction = 0.45 of each disc's cross-section
+  EXPECT_NEAR(nucleus_volume / (nucleus_volume + volume), 0.45, 0.01);
+  volume += nucleus_volume;
+  mass += 1000.0 * nucleus_volume;
   // six cervical discs of ~4.5 cm^2 cross-section and 4.1-4.7 mm height along their axis
   // (min_disc_height 4.1 mm; the posed gaps are 1.6-4.7 mm): 1.5-2.4 cm^3 each
   EXPECT_GT(volume, 6 * 1.5e-6);
   EXPECT_LT(volume, 6 * 2.4e-6);
-  const Model m = compile(fe);
-  const Model ml = compile(lumped);
   double total = 0, total_l = 0;
   for (double b : m.bodies.mass) total += b;
   for (double b : ml.bodies.mass) total_l += b;
@@ -159,15 +184,57 @@ TEST(FeDiscs, SegmentFlexionExtensionAgainstPanjabi) {
 // extension (docs/model/fe-discs.md).
 TEST(FeDiscs, OnePointElementsAgreeWithFullIntegration) {
   const C4C5 one_point = runC4C5("necksim_segments_fe_one_point", "");
-  const C4C5 full =
-      runC4C5("necksim_segments_fe_full",
-              dataDirWith("necksim_head_neck_fully_integrated", "one_point_elements", "1", "0"));
+  const C4C5 full = runC4C5(
+      "necksim_segments_fe_full",
+      dataDirWith("necksim_head_neck_fully_integrated", {{"one_point_elements", "1", "0"}}));
   std::printf(
       "C4-C5 at +1 N m: one-point %+.3f deg, selective-reduced %+.3f deg; at -1 N m: "
       "%+.3f / %+.3f deg\n",
       one_point.flexion, full.flexion, one_point.extension, full.extension);
   EXPECT_NEAR(one_point.flexion, full.flexion, 0.05 * std::abs(full.flexion));
   EXPECT_NEAR(one_point.extension, full.extension, 0.05 * std::abs(full.extension));
+}
+
+// The whole rear impact with FE discs (Stemper 2004, 1.8 m/s; ~4 min): with the fluid nucleus it
+// runs to the end (the hexahedral nucleus was sheared flat at 0.15 s), conserves energy, needs
+// little mass scaling during the run, and its head-T1 kinematics match the stored reference
+// (tests/validation/data/fe_discs_reference.json, "rear-stemper-1.8").
+TEST(FeDiscs, RearImpactRunsToTheEnd) {
+  const Model m = compile(io::readScenario(test::sourceDir() + "/scenarios/rear-stemper-1.8.toml",
+                                           {"head_neck.discs=\"fe\""}));
+  const RunResult r = run(m);
+  ASSERT_TRUE(r.completed) << r.failure;
+  EXPECT_NEAR(r.time.back(), m.sim.end_time, 1e-9);
+  // summary.json's energy.relative_error (measured 1.0e-6; the running value, stricter while the
+  // energies are still small in the settling, is 4.7e-4)
+  EXPECT_LT(r.energy.max_abs_error / r.energy.scale, 1e-4);
+  double model_mass = 0;
+  for (double b : m.bodies.mass) model_mass += b;
+  EXPECT_LT(r.added_mass_during_run, 0.01 * model_mass);
+  std::ifstream in(test::sourceDir() + "/tests/validation/data/fe_discs_reference.json");
+  const nlohmann::json ref = nlohmann::json::parse(in)["rear-stemper-1.8"];
+  const double tol = ref["relative_tolerance"];
+  for (const auto& [channel, key] :
+       {std::pair{"head_t1_angle", "head_t1_angle_peak_deg"},
+        std::pair{"head_t1_retraction", "head_t1_retraction_peak_m"}}) {
+    const int c = test::channelIndex(m, channel);
+    ASSERT_GE(c, 0) << channel;
+    const auto& v = r.values[static_cast<size_t>(c)];
+    double peak = 0;
+    for (double x : v)
+      if (std::abs(x) > std::abs(peak)) peak = x;
+    const double expected = ref[key];
+    std::printf("FE-disc rear impact: %s peak %.4g (reference %.4g)\n", channel, peak, expected);
+    EXPECT_NEAR(peak, expected, tol * std::abs(expected)) << channel;
+  }
+  // every nucleus is loaded: its pressure leaves zero (a disconnected cavity would stay at 0)
+  for (const auto& c : m.solids.cavities) {
+    const int i = test::channelIndex(m, c.name + "_pressure");
+    ASSERT_GE(i, 0) << c.name;
+    double peak = 0;
+    for (double x : r.values[static_cast<size_t>(i)]) peak = std::max(peak, std::abs(x));
+    EXPECT_GT(peak, 1e4) << c.name;
+  }
 }
 
 TEST(FeDiscs, AnnulusFibresFollowTheWallElementByElement) {

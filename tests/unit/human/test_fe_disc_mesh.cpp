@@ -10,6 +10,7 @@
 
 #include "human/fe_discs.hpp"
 #include "io/csv_table.hpp"
+#include "solids/fluid_cavity.hpp"
 #include "solids/hex8.hpp"
 #include "support/approx.hpp"
 #include "support/scenario.hpp"
@@ -183,6 +184,40 @@ TEST(FeDiscMesh, TiltedEndplatesThroughTheCentresKeepTheVolume) {
     if (x(0) < -0.0099) zmax_post = std::max(zmax_post, x(2));
   }
   EXPECT_NEAR(zmax_ant - zmax_post, 2 * 0.010 * std::tan(t), 1e-6);
+}
+
+TEST(FeDiscMesh, NucleusCavityIsClosedAndEnclosesTheNucleusVolume) {
+  // the fluid nucleus's cavity (annulus inner wall + two caps): closed, outward, and enclosing
+  // the hexahedral nucleus's volume (the same boundary; the wall quads are split around their
+  // centres instead of being bilinear, a difference of second order in their warp)
+  const double t = 3.0 * std::numbers::pi / 180.0;
+  for (const double tilt : {0.0, t}) {
+    const DiscPlate lo = plate({0, 0, 0}, {std::sin(tilt), 0, std::cos(tilt)}, 0.018, 0.031);
+    const DiscPlate up = plate({0, 0, 0.005}, {std::sin(tilt), 0, -std::cos(tilt)}, 0.020, 0.029);
+    DiscMeshOptions o;
+    o.section_interpolation = 1.0;  // a frustum: warped wall quads
+    const DiscMesh d = human::meshDisc(lo, up, o, {});
+    const auto faces = human::nucleusCavityFaces(d);
+    // 4 core x layers wall quads and the two caps of 4 core nodes
+    ASSERT_EQ(faces.size(), static_cast<size_t>(4 * o.core * o.layers + 2));
+    EXPECT_EQ(faces[faces.size() - 2].size(), static_cast<size_t>(4 * o.core));
+    std::map<long, int> local;
+    std::vector<Vec3> x;
+    solids::CavitySurface surf;
+    for (const auto& f : faces) {
+      std::vector<int> face;
+      for (long id : f) {
+        auto [it, added] = local.emplace(id, static_cast<int>(x.size()));
+        if (added) x.push_back(node(d.annulus, id));
+        face.push_back(it->second);
+      }
+      surf.addFace(face);
+    }
+    EXPECT_FALSE(solids::checkClosedSurface(surf).has_value());
+    // only annulus nodes on the nucleus boundary: 4 core around x (layers + 1)
+    EXPECT_EQ(x.size(), static_cast<size_t>(4 * o.core * (o.layers + 1)));
+    EXPECT_NEAR_REL(solids::cavityVolume(surf, x), stats(d.nucleus).volume, 1e-4, 0.0);
+  }
 }
 
 TEST(FeDiscMesh, EveryLevelOfTheModelHasPositiveJacobiansAndFacesOnTheEndplates) {

@@ -104,6 +104,70 @@ L_ofib = 0.1
   EXPECT_LT((s.body_t[0] - r.cross(s.body_f[0])).norm(), 1e-9);
 }
 
+TEST(HillMuscleElement, SettlingRampRaisesTheActivationLinearly) {
+  // [simulation] settle_activation_ramp: N_a(t) = N_a x (t - start_time) / ramp until the ramp
+  // ends, then N_a; the muscle here is held at its rest length, so its force is N_a F_max
+  const Model m = test::modelFromToml(std::string(kHeader) + R"(
+[simulation]
+start_time = -1.0
+end_time = 0.1
+dt = 1e-3
+output_interval = 0.1
+output_start = -1.0
+settle_activation_ramp = 0.4
+[[site]]
+name = "o"
+body = "ground"
+position = [0.0, 0.0, 0.0]
+[[node]]
+name = "e"
+position = [0.1, 0.0, 0.0]
+fixed = true
+[[muscle]]
+name = "m"
+path = ["o", "e"]
+F_max = 200.0
+C_sh = 0.5
+force_velocity = false
+activation = 0.5
+L_ofib = 0.1
+[[channel]]
+name = "na"
+kind = "element"
+element = "m"
+quantity = "activation"
+[[channel]]
+name = "f"
+kind = "element"
+element = "m"
+quantity = "force"
+)");
+  const RunResult r = run(m);
+  ASSERT_TRUE(r.completed) << r.failure;
+  const int na = test::channelIndex(m, "na"), f = test::channelIndex(m, "f");
+  ASSERT_GE(na, 0);
+  for (size_t i = 0; i < r.time.size(); ++i) {
+    const double t = r.time[i];
+    const double expected = 0.5 * std::min(1.0, (t + 1.0) / 0.4);
+    EXPECT_NEAR(r.values[static_cast<size_t>(na)][i], expected, 1e-9) << "t = " << t;
+    EXPECT_NEAR(r.values[static_cast<size_t>(f)][i], expected * 200.0, 1e-6) << "t = " << t;
+  }
+  EXPECT_NEAR(r.time.front(), -1.0, 1e-12);
+}
+
+TEST(HillMuscleElement, SettlingRampLongerThanTheSettlingIsAnInputError) {
+  try {
+    test::modelFromToml(std::string(kHeader) +
+                        "[simulation]\nstart_time = -1.0\nend_time = 0.1\nsettle_activation_ramp = "
+                        "1.5\n");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string w = e.what();
+    EXPECT_NE(w.find("test.toml:5:"), std::string::npos) << w;
+    EXPECT_NE(w.find("settle_activation_ramp"), std::string::npos) << w;
+  }
+}
+
 TEST(HillMuscleElement, EqualsActivePlusPassivePropertySprings) {
   // Eq 9: with F_v = 1 and C_damp = 0 the Hill element is the sum of an "active property spring"
   // f = N_a F_max F_l(delta) and a "passive property spring" f = F_max F_p(delta), both general

@@ -22,6 +22,16 @@ inline const std::vector<double>& channel(const Model& m, const RunResult& r,
   return r.values[static_cast<size_t>(i)];
 }
 
+/// The message of the InputError that compiling the scenario text throws, or "(no error)".
+inline std::string errorOf(const std::string& toml) {
+  try {
+    modelFromToml(toml);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
 /// Engine node index of node `id` of solid `solid` ("<solid>.<id>").
 inline size_t solidNode(const Model& m, const std::string& solid, long id) {
   const std::string name = solid + "." + std::to_string(id);

@@ -24,15 +24,6 @@ namespace {
 
 const char* kHead = "format_version = 1\n[simulation]\nend_time = 1.0\n";
 
-std::string errorOf(const std::string& toml) {
-  try {
-    modelFromToml(toml);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 // ----------------------------------------------------------------------------------- tie ----
 TEST(SolidsEngineTie, ColumnCarriesATiedCapToStaticEquilibrium) {
   const std::string t = R"(format_version = 1

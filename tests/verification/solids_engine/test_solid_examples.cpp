@@ -147,8 +147,9 @@ TEST(SolidExamples, CheckAndInfoReportSolidsAndMassScaling) {
   const auto scaled = std::filesystem::temp_directory_path() / "necksim_block_friction_scaled.toml";
   std::ofstream(scaled) << text;
   const std::string chk = output(fmt::format("'{}' check '{}'", NECKSIM_BINARY, scaled.string()));
-  EXPECT_NE(chk.find("solids 1 (4 hexahedra, 0.5 kg), contacts 1; mass scaling added"),
-            std::string::npos)
+  EXPECT_NE(
+      chk.find("solids 1 (4 hexahedra, 0.5 kg), contacts 1, fluid cavities 0; mass scaling added"),
+      std::string::npos)
       << chk;
   EXPECT_NE(chk.find("solid 'block': added"), std::string::npos) << chk;
   const nlohmann::json info =
