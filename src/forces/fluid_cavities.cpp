@@ -1,7 +1,7 @@
 #include "forces/fluid_cavities.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <map>
 
 #include <fmt/format.h>
 
@@ -9,30 +9,28 @@ namespace necksim::forces {
 
 double cavityMobility(const Model& m, const FluidCavity& c, std::span<const Vec3> g,
                       std::span<const Vec3> node_x, std::span<const double> node_inv_mass,
-                      std::span<const Vec3> body_x, std::span<const Mat3> body_R) {
+                      std::span<const Vec3> body_x, std::span<const Mat3> body_R,
+                      std::span<Vec3> rigid_force, std::span<Vec3> rigid_torque) {
   double q = 0.0;
-  struct Rigid {
-    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
-  };
-  std::map<int, Rigid> rigid;  // per carrying body: sum of g and of r x g
+  std::fill(rigid_force.begin(), rigid_force.end(), Vec3::Zero());
+  std::fill(rigid_torque.begin(), rigid_torque.end(), Vec3::Zero());
   for (size_t l = 0; l < c.nodes.size(); ++l) {
+    const int slot = c.rigid_slot[l];
     const size_t n = static_cast<size_t>(c.nodes[l]);
-    if (m.nodes.fixed[n] || m.node_motion[n] >= 0) continue;
-    const int b = m.nodes.tied_body[n];
-    if (b < 0) {
+    if (slot == -1) {
       q += g[l].squaredNorm() * node_inv_mass[n];
-      continue;
+    } else if (slot >= 0) {
+      const size_t k = static_cast<size_t>(slot);
+      const size_t b = static_cast<size_t>(c.rigid_bodies[k]);
+      rigid_force[k] += g[l];
+      rigid_torque[k] += (node_x[n] - body_x[b]).cross(g[l]);
     }
-    Rigid& r = rigid[b];
-    r.force += g[l];
-    r.torque += (node_x[n] - body_x[static_cast<size_t>(b)]).cross(g[l]);
   }
-  for (const auto& [b, r] : rigid) {
-    const size_t bi = static_cast<size_t>(b);
-    if (m.bodies.fixed[bi] || m.body_motion[bi] >= 0 || m.body_three_point[bi] >= 0) continue;
-    const Vec3 t_body = body_R[bi].transpose() * r.torque;  // principal axes
-    q += r.force.squaredNorm() * m.bodies.inv_mass[bi] +
-         t_body.dot(m.bodies.inv_inertia[bi].cwiseProduct(t_body));
+  for (size_t k = 0; k < c.rigid_bodies.size(); ++k) {
+    const size_t b = static_cast<size_t>(c.rigid_bodies[k]);
+    const Vec3 t_body = body_R[b].transpose() * rigid_torque[k];  // principal axes
+    q += rigid_force[k].squaredNorm() * m.bodies.inv_mass[b] +
+         t_body.dot(m.bodies.inv_inertia[b].cwiseProduct(t_body));
   }
   return q;
 }
@@ -60,11 +58,13 @@ void accumulateFluidCavities(const Model& m, State& s, bool first) {
       cs.min_volume = std::min(cs.min_volume, V);
     }
     stored_all += W;
-    cs.dt = V > 0
-                ? solids::fluidCavityStableStep(c.bulk_modulus, V,
-                                                cavityMobility(m, c, cs.gradient, s.node_x,
-                                                               s.node_inv_mass, s.body_x, s.body_R))
-                : std::nan("");
+    if (V > 0) {
+      const double q = cavityMobility(m, c, cs.gradient, s.node_x, s.node_inv_mass, s.body_x,
+                                      s.body_R, cs.rigid_force, cs.rigid_torque);
+      cs.dt = solids::fluidCavityStableStep(c.bulk_modulus, V, q);
+    } else {
+      cs.dt = std::nan("");  // folded through itself: cavityCulprit names it
+    }
   }
   s.energy.internal += stored_all;
   s.energy.work_internal += work_all;

@@ -20,10 +20,12 @@ void accumulateFluidCavities(const Model& m, State& s, bool first);
 
 /// g^T M^-1 g of cavity `c` (m^4/kg) for the volume gradient g (local nodes): free nodes
 /// |g_I|^2 / m_I; nodes on a rigid body move with it (translation and rotation: |sum g|^2 / M +
-/// T^T I^-1 T, T = sum (x_I - x_body) x g_I); fixed and prescribed nodes and bodies do not move.
+/// T^T I^-1 T, T = sum (x_I - x_body) x g_I); fixed and prescribed nodes and bodies do not move
+/// (FluidCavity::rigid_slot). rigid_force, rigid_torque: scratch of c.rigid_bodies.size().
 double cavityMobility(const Model& m, const FluidCavity& c, std::span<const Vec3> g,
                       std::span<const Vec3> node_x, std::span<const double> node_inv_mass,
-                      std::span<const Vec3> body_x, std::span<const Mat3> body_R);
+                      std::span<const Vec3> body_x, std::span<const Mat3> body_R,
+                      std::span<Vec3> rigid_force, std::span<Vec3> rigid_torque);
 
 /// The first cavity whose volume went non-positive or non-finite, as "fluid cavity 'c' (defined
 /// at FILE:LINE:COL): ...", or empty.

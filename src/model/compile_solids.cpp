@@ -772,15 +772,35 @@ void compileSolids(CompileContext& ctx, SolidPrep& prep) {
     c.bulk_modulus = fs.bulk_modulus;
     c.V0 = prep.cavity_V0[k];
     c.fluid_mass = fs.density * c.V0;
+    // how each node moves: free, not at all, or with a moving rigid body
+    for (int n : c.nodes) {
+      const size_t ni = static_cast<size_t>(n);
+      const int b = m.nodes.tied_body[ni];
+      int slot = -1;
+      if (m.nodes.fixed[ni] || m.node_motion[ni] >= 0) {
+        slot = -2;
+      } else if (b >= 0) {
+        const size_t bi = static_cast<size_t>(b);
+        if (m.bodies.fixed[bi] || m.body_motion[bi] >= 0 || m.body_three_point[bi] >= 0) {
+          slot = -2;
+        } else {
+          const auto it = std::find(c.rigid_bodies.begin(), c.rigid_bodies.end(), b);
+          slot = static_cast<int>(it - c.rigid_bodies.begin());
+          if (it == c.rigid_bodies.end()) c.rigid_bodies.push_back(b);
+        }
+      }
+      c.rigid_slot.push_back(slot);
+    }
     // stable step at t0
     std::vector<Vec3> x(c.nodes.size()), g(c.nodes.size());
     for (size_t l = 0; l < c.nodes.size(); ++l) x[l] = m.nodes.x0[static_cast<size_t>(c.nodes[l])];
     solids::cavityVolume(c.surface, x, g);
     std::vector<Mat3> R0(m.bodies.size());
     for (size_t b = 0; b < m.bodies.size(); ++b) R0[b] = m.bodies.q0[b].toRotationMatrix();
+    std::vector<Vec3> rf(c.rigid_bodies.size()), rt(c.rigid_bodies.size());
     c.dt0 = solids::fluidCavityStableStep(
         c.bulk_modulus, c.V0,
-        forces::cavityMobility(m, c, g, m.nodes.x0, m.nodes.inv_mass, m.bodies.x0, R0));
+        forces::cavityMobility(m, c, g, m.nodes.x0, m.nodes.inv_mass, m.bodies.x0, R0, rf, rt));
     T.cavities.push_back(std::move(c));
   }
 }
@@ -955,6 +975,8 @@ void initSolidsState(const Model& m, State& s) {
     cs.volume = cs.min_volume = T.cavities[k].V0;
     cs.x.assign(T.cavities[k].nodes.size(), Vec3::Zero());
     cs.gradient.assign(T.cavities[k].nodes.size(), Vec3::Zero());
+    cs.rigid_force.assign(T.cavities[k].rigid_bodies.size(), Vec3::Zero());
+    cs.rigid_torque.assign(T.cavities[k].rigid_bodies.size(), Vec3::Zero());
     cs.dt = T.cavities[k].dt0;
   }
   s.solids.refreshStep();

@@ -87,6 +87,10 @@ struct FluidCavity {
   SourceLoc loc;
   solids::CavitySurface surface;  // faces over local indices into `nodes`
   std::vector<int> nodes;         // global node indices (local -> global)
+  // per local node: -1 free node, -2 does not move (fixed, prescribed, or on a fixed or
+  // prescribed body), else its slot in rigid_bodies (the moving bodies that carry cavity nodes)
+  std::vector<int> rigid_slot;
+  std::vector<int> rigid_bodies;
   double bulk_modulus = 0.0;      // Pa
   double V0 = 0.0;                // m^3, enclosed at t0
   double fluid_mass = 0.0;        // kg, density x V0 (lumped onto `nodes`)
@@ -176,6 +180,7 @@ struct FluidCavityState {
   double stored = 0.0;                           // J, fluid energy W(V) of the last evaluation
   double dt = 0.0;                               // s, current stable step of the pressure mode
   std::vector<Vec3> x, gradient;                 // (nodes) scratch: positions, dV/dx
+  std::vector<Vec3> rigid_force, rigid_torque;   // (rigid_bodies) scratch: sum g, sum r x g
 };
 
 struct SolidsState {

@@ -1,7 +1,7 @@
 // step() allocates nothing, also with hexahedral blocks (both formulations, viscoelastic history,
-// per-element outputs) and contacts (skin-to-skin with bucket-search rebuilds, analytic
-// ellipsoid on a body, friction): every allocation through operator new is counted while the
-// flag is set.
+// per-element outputs), contacts (skin-to-skin with bucket-search rebuilds, analytic
+// ellipsoid on a body, friction) and fluid cavities (free, fixed and body-tied nodes): every
+// allocation through operator new is counted while the flag is set.
 #include <gtest/gtest.h>
 
 // The replacement operator delete frees what the replacement operator new malloc'ed; GCC cannot
@@ -124,6 +124,53 @@ quantity = "von_mises"
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_GT(builds, 20);  // the search was rebuilt many times
   EXPECT_GT(active, 10);  // and the contacts worked
+}
+
+TEST(SolidsEngineAllocation, StepAllocatesNothingWithAFluidCavity) {
+  // a fluid-filled pyramid: fixed base corners, one free node, the apex tied to a moving body
+  const Model m = modelFromToml(R"(format_version = 1
+[simulation]
+end_time = 1.0
+dt = 1e-5
+gravity = [0.0, 0.0, -9.81]
+[[body]]
+name = "cap"
+mass = 0.01
+inertia = [1e-7, 1e-7, 1e-7]
+position = [0.003, 0.003, 0.01]
+velocity = [0.0, 0.0, -0.5]
+[[node]]
+name = "a"
+position = [0.0, 0.0, 0.0]
+fixed = true
+[[node]]
+name = "b"
+position = [0.01, 0.0, 0.0]
+mass = 0.001
+[[node]]
+name = "c"
+position = [0.0, 0.01, 0.0]
+fixed = true
+[[node]]
+name = "d"
+position = [0.003, 0.003, 0.01]
+body = "cap"
+[[fluid_cavity]]
+name = "pyramid"
+bulk_modulus = 1.0e6
+faces = [["a", "c", "b"], ["a", "b", "d"], ["b", "c", "d"], ["c", "a", "d"]]
+)");
+  ASSERT_EQ(m.solids.cavities.size(), 1u);
+  ASSERT_EQ(m.solids.cavities[0].rigid_bodies.size(), 1u);  // the apex moves with its body
+  State s = makeState(m);
+  initialize(m, s);
+  for (int k = 0; k < 5; ++k) step(m, s);  // warm-up
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 0; k < 600; ++k) step(m, s);
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_GT(s.solids.cavities[0].pressure, 0.0);  // the cap compressed the fluid
 }
 
 }  // namespace
