@@ -403,24 +403,9 @@ Spec expandSolids(const Spec& in, SolidPrep& prep) {
                       "faces whose nodes run counter-clockwise seen from outside (a positive "
                       "volume); reverse every face's node order");
     // fluid mass by area: each face's share to its nodes in equal parts
-    std::vector<double> share(nodes.size(), 0.0);
+    const std::vector<double> share = solids::cavityNodeAreas(surf, x);
     double area = 0;
-    for (size_t f = 0; f < surf.numFaces(); ++f) {
-      const int b = surf.offsets[f], e = surf.offsets[f + 1], n = e - b;
-      Vec3 c = Vec3::Zero();
-      for (int k = b; k < e; ++k) c += x[static_cast<size_t>(surf.nodes[static_cast<size_t>(k)])];
-      c /= n;
-      double af = 0;
-      for (int k = 0; k < n; ++k)
-        af +=
-            0.5 *
-            (x[static_cast<size_t>(surf.nodes[static_cast<size_t>(b + k)])] - c)
-                .cross(x[static_cast<size_t>(surf.nodes[static_cast<size_t>(b + (k + 1) % n)])] - c)
-                .norm();
-      for (int k = b; k < e; ++k)
-        share[static_cast<size_t>(surf.nodes[static_cast<size_t>(k)])] += af / n;
-      area += af;
-    }
+    for (double a : share) area += a;
     for (size_t l = 0; l < nodes.size(); ++l)
       out.nodes[static_cast<size_t>(nodes[l])].mass += fc.density * V0 * share[l] / area;
     prep.cavity_nodes.push_back(std::move(nodes));

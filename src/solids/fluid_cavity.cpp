@@ -52,6 +52,25 @@ double cavityVolume(const CavitySurface& s, std::span<const Vec3> x, std::span<V
   return six_v / 6.0;
 }
 
+std::vector<double> cavityNodeAreas(const CavitySurface& s, std::span<const Vec3> x) {
+  std::vector<double> share(x.size(), 0.0);
+  for (std::size_t f = 0; f < s.numFaces(); ++f) {
+    const int begin = s.offsets[f], end = s.offsets[f + 1], n = end - begin;
+    auto node = [&](int k) {
+      return x[static_cast<std::size_t>(s.nodes[static_cast<std::size_t>(k)])];
+    };
+    Vec3 c = Vec3::Zero();
+    for (int k = begin; k < end; ++k) c += node(k);
+    c /= n;
+    double area = 0;
+    for (int k = 0; k < n; ++k)
+      area += 0.5 * (node(begin + k) - c).cross(node(begin + (k + 1) % n) - c).norm();
+    for (int k = begin; k < end; ++k)
+      share[static_cast<std::size_t>(s.nodes[static_cast<std::size_t>(k)])] += area / n;
+  }
+  return share;
+}
+
 std::string SurfaceDefect::describe(const std::function<std::string(int)>& node_name) const {
   switch (kind) {
     case Kind::FaceTooSmall:

@@ -38,6 +38,10 @@ struct CavitySurface {
 /// positions x (n_nodes). With `gradient` (n_nodes, overwritten): dV/dx of every node (m^2).
 double cavityVolume(const CavitySurface& s, std::span<const Vec3> x, std::span<Vec3> gradient = {});
 
+/// Each node's share of the surface area (m^2; n_nodes): every face's area (the same
+/// triangulation as cavityVolume) in equal parts to its nodes. The shares sum to the area.
+std::vector<double> cavityNodeAreas(const CavitySurface& s, std::span<const Vec3> x);
+
 /// What is wrong with a surface as the boundary of a cavity, or nullopt if it is closed and
 /// consistently oriented: every edge is shared by exactly two faces that run it in opposite
 /// directions. `a`, `b`: local indices of the first bad edge. Faces must have >= 3 distinct

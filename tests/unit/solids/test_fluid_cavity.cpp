@@ -43,6 +43,13 @@ TEST(FluidCavity, CubeVolumeIsExactAndInvariantUnderRigidMotion) {
   EXPECT_NEAR(cavityVolume(r, x), -1.0, 1e-13);
 }
 
+TEST(FluidCavity, NodeAreasShareEachFaceEqually) {
+  // unit cube: every corner touches three faces and takes a quarter of each
+  const std::vector<double> a = cavityNodeAreas(cube(), cubeNodes());
+  ASSERT_EQ(a.size(), 8u);
+  for (double ai : a) EXPECT_NEAR(ai, 0.75, 1e-15);
+}
+
 TEST(FluidCavity, GradientIsTheExactDerivativeOnADistortedSurface) {
   const CavitySurface s = cube();
   std::vector<Vec3> x = cubeNodes();

@@ -36,6 +36,21 @@ void operator delete(void* p, std::size_t) noexcept {
 namespace necksim::test {
 namespace {
 
+// Allocations during `steps` calls of step() after a 5-step warm-up; `each` runs after every
+// counted step (it must not allocate).
+template <class Each>
+long allocationsOver(const Model& m, State& s, int steps, Each each) {
+  for (int k = 0; k < 5; ++k) step(m, s);  // warm-up
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 0; k < steps; ++k) {
+    step(m, s);
+    each();
+  }
+  g_counting = false;
+  return g_allocations.load();
+}
+
 TEST(SolidsEngineAllocation, StepAllocatesNothingWithSolidsAndContacts) {
   const std::string t = R"(format_version = 1
 [simulation]
@@ -109,19 +124,14 @@ quantity = "von_mises"
   const Model m = modelFromToml(t);
   State s = makeState(m);
   initialize(m, s);
-  for (int k = 0; k < 5; ++k) step(m, s);  // warm-up
-  g_allocations = 0;
-  g_counting = true;
   int active = 0;
-  for (int k = 0; k < 600; ++k) {
-    step(m, s);
+  const long allocations = allocationsOver(m, s, 600, [&] {
     active = std::max(active, s.solids.contacts[0].active + s.solids.contacts[1].active);
-  }
-  g_counting = false;
+  });
   const long builds = s.solids.contacts[0].workspace.builds;
   std::printf("600 steps to t = %.4g s: %ld allocations, %ld searches, up to %d nodes in contact\n",
-              s.time, g_allocations.load(), builds, active);
-  EXPECT_EQ(g_allocations.load(), 0);
+              s.time, allocations, builds, active);
+  EXPECT_EQ(allocations, 0);
   EXPECT_GT(builds, 20);  // the search was rebuilt many times
   EXPECT_GT(active, 10);  // and the contacts worked
 }
@@ -164,12 +174,7 @@ faces = [["a", "c", "b"], ["a", "b", "d"], ["b", "c", "d"], ["c", "a", "d"]]
   ASSERT_EQ(m.solids.cavities[0].rigid_bodies.size(), 1u);  // the apex moves with its body
   State s = makeState(m);
   initialize(m, s);
-  for (int k = 0; k < 5; ++k) step(m, s);  // warm-up
-  g_allocations = 0;
-  g_counting = true;
-  for (int k = 0; k < 600; ++k) step(m, s);
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(allocationsOver(m, s, 600, [] {}), 0);
   EXPECT_GT(s.solids.cavities[0].pressure, 0.0);  // the cap compressed the fluid
 }
 
