@@ -66,7 +66,15 @@ void printSummary(const Model& m) {
     fmt::print("  stable time step {:.6g} s, controlled by {}\n", m.dt.stable, m.dt.controlling);
   else
     fmt::print("  stable time step: not limited by any element\n");
+  if (!m.dt.mode.empty()) fmt::print("    discrete elements: {}\n", m.dt.mode);
+  for (const auto& [f, what] : m.dt.mode_shares)
+    fmt::print("    {:5.1f} % of that mode  {}\n", 100.0 * f, what);
   for (const auto& [dt, what] : m.dt.limiting) fmt::print("    {:.4g} s  {}\n", dt, what);
+  if (!m.dt.rate_links.empty())
+    fmt::print(
+        "    rate-dependent ligaments: {} links; their damping grows with their force, the run "
+        "lowers the step when it needs to\n",
+        m.dt.rate_links.size());
   fmt::print("  time step used {:.6g} s ({})\n", m.dt.chosen, m.dt.reason);
   fmt::print("  simulated {:.6g} s to {:.6g} s, output every {:.6g} s from {:.6g} s\n",
              m.sim.start_time, m.sim.end_time, m.sim.output_interval, m.output_start);

@@ -8,6 +8,7 @@
 #include "forces/discrete_elements.hpp"
 #include "forces/ellipsoid_contacts.hpp"
 #include "forces/fluid_cavities.hpp"
+#include "forces/path.hpp"
 #include "forces/solid_blocks.hpp"
 #include "forces/spring.hpp"
 
@@ -167,19 +168,9 @@ void tiedNodeAccelerations(const Model& m, State& s) {
   }
 }
 
-void updateEnergies(const Model& m, State& s, bool first) {
-  // gravity: exact work of a uniform field
-  if (!first) {
-    double wg = 0;
-    const Vec3 g = m.sim.gravity;
-    for (size_t i = 0; i < m.bodies.size(); ++i)
-      wg += m.bodies.mass[i] * g.dot(s.body_x[i] - s.body_x_prev[i]);
-    for (size_t i = 0; i < m.nodes.size(); ++i)
-      if (m.nodes.tied_body[i] < 0) wg += s.node_mass[i] * g.dot(s.node_x[i] - s.node_x_prev[i]);
-    s.energy.external_work += wg;
-  }
-  s.energy.kinetic = kineticEnergy(m, s);
-  // scheme kinetic energy: subtract sum m a^2 (dt/2)^2 / 2 (and the rotational analogue)
+// Kinetic energy of the central-difference scheme minus the whole-step one: sum m a^2 (dt/2)^2 / 2
+// (and the rotational analogue), J.
+double schemeCorrection(const Model& m, const State& s) {
   double corr = 0;
   const double h2 = 0.25 * s.dt * s.dt;
   for (size_t i = 0; i < m.bodies.size(); ++i) {
@@ -193,7 +184,22 @@ void updateEnergies(const Model& m, State& s, bool first) {
   }
   for (size_t i = 0; i < m.nodes.size(); ++i)
     if (m.nodes.tied_body[i] < 0) corr += 0.5 * s.node_mass[i] * s.node_a[i].squaredNorm() * h2;
-  s.energy.kinetic_discrete = s.energy.kinetic - corr;
+  return corr;
+}
+
+void updateEnergies(const Model& m, State& s, bool first) {
+  // gravity: exact work of a uniform field
+  if (!first) {
+    double wg = 0;
+    const Vec3 g = m.sim.gravity;
+    for (size_t i = 0; i < m.bodies.size(); ++i)
+      wg += m.bodies.mass[i] * g.dot(s.body_x[i] - s.body_x_prev[i]);
+    for (size_t i = 0; i < m.nodes.size(); ++i)
+      if (m.nodes.tied_body[i] < 0) wg += s.node_mass[i] * g.dot(s.node_x[i] - s.node_x_prev[i]);
+    s.energy.external_work += wg;
+  }
+  s.energy.kinetic = kineticEnergy(m, s);
+  s.energy.kinetic_discrete = s.energy.kinetic - schemeCorrection(m, s);
   EnergyState& e = s.energy;
   if (first) {
     e.work_internal = e.internal;
@@ -233,6 +239,7 @@ void computeForces(const Model& m, State& s, bool first) {
   for (size_t i = 0; i < m.nodes.size(); ++i)
     if (m.nodes.tied_body[i] < 0) s.node_f[i] += s.node_mass[i] * g;
   applySettleDamping(m, s, first);
+  forces::updatePathPoints(m.paths, s);  // read by the controllers and the path elements
   if (!m.controllers.empty()) forces::updateControllers(m, s, first);  // muscle activations
   forces::accumulateSprings(m, s, first);
   forces::accumulateMuscles(m, s, first);
@@ -257,6 +264,33 @@ void initialize(const Model& m, State& s) {
   prescribed::prescribeRates(m, s, true);
   tiedNodeAccelerations(m, s);
   updateEnergies(m, s, true);
+}
+
+void restAt(const Model& m, State& s, double t) {
+  const double kd_before = s.energy.kinetic_discrete;
+  for (size_t i = 0; i < m.bodies.size(); ++i) {
+    if (m.body_motion[i] < 0 && m.body_three_point[i] < 0) {
+      s.body_v[i].setZero();
+      s.body_w[i].setZero();
+    }
+  }
+  for (size_t i = 0; i < m.nodes.size(); ++i)
+    if (m.nodes.tied_body[i] < 0 && m.node_motion[i] < 0) s.node_v[i].setZero();
+  const double t_prev = s.time;
+  s.time = t;
+  prescribed::prescribePositions(m, s, t_prev, t);
+  // no displacement over the jump: every work increment of this evaluation is zero
+  s.body_x_prev = s.body_x;
+  s.body_q_prev = s.body_q;
+  s.node_x_prev = s.node_x;
+  computeForces(m, s, false);
+  computeAccelerations(m, s);
+  prescribed::prescribeRates(m, s, false);
+  updateTiedNodes(m, s);
+  tiedNodeAccelerations(m, s);
+  s.energy.external_work -= kd_before - (kineticEnergy(m, s) - schemeCorrection(m, s));
+  updateEnergies(m, s, false);
+  s.settle_ke_prev = 0;
 }
 
 void step(const Model& m, State& s) {

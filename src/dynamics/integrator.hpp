@@ -21,6 +21,12 @@ void step(const Model& m, State& s);
 /// (velocities as stored). `first` marks the initial evaluation (no work increments).
 void computeForces(const Model& m, State& s, bool first);
 
+/// Moves the clock to t (s) with the model at rest: free bodies and nodes stop where they are
+/// (their kinetic energy is booked as external work, as kinetic damping does) and the forces and
+/// accelerations are evaluated there without work increments. The drives must be constant between
+/// s.time and t (run/settling.hpp checks it): the end of a converged settling.
+void restAt(const Model& m, State& s, double t);
+
 /// Kinetic energy (J) of the current state.
 double kineticEnergy(const Model& m, const State& s);
 

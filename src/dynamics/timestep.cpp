@@ -5,6 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
+
+#include <Eigen/Eigenvalues>
 
 #include "forces/ellipsoid_contacts.hpp"
 #include "forces/laws/bushing_damping.hpp"
@@ -142,9 +145,19 @@ std::vector<StiffnessLink> collectStiffnessLinks(const Model& m) {
   for (size_t i = 0; i < m.ligaments.size(); ++i) {
     const auto& p = m.ligaments.params[i];
     double k = m.ligaments.scale[i] * p.curve.maxAbsSlope();
-    if (p.rate_multiplier) k *= std::max(1.0, p.rate_multiplier->yMaxAbs());
-    addPath(m.ligaments.path[i], k, m.ligaments.scale[i] * p.damping,
-            fmt::format("ligament '{}'", m.ligaments.name[i]));
+    double c = m.ligaments.scale[i] * p.damping;
+    if (p.rate_multiplier) {
+      k *= std::max(1.0, p.rate_multiplier->yMaxAbs());
+    }
+    const size_t first = links.size();
+    addPath(m.ligaments.path[i], k, c, fmt::format("ligament '{}'", m.ligaments.name[i]));
+    // F_c(d) m(rate) is a damper of coefficient F_c dm/d(rate): the run follows it with the force
+    // (its bound, the force at failure, is several times what a run reaches)
+    if (p.rate_multiplier)
+      for (size_t e = first; e < links.size(); ++e) {
+        links[e].rate_ligament = static_cast<std::int32_t>(i);
+        links[e].rate_damping_per_newton = p.rate_multiplier->maxAbsSlope();
+      }
   }
   const auto& B = m.bushings;
   for (size_t i = 0; i < B.size(); ++i) {
@@ -218,7 +231,10 @@ std::vector<StiffnessLink> collectStiffnessLinks(const Model& m) {
   return links;
 }
 
-TimeStepInfo estimateStableStep(const Model& m, const std::vector<StiffnessLink>& links) {
+namespace {
+
+// Per-end sums (element eigenvalue theorem): cheap for any size, conservative.
+TimeStepInfo sumBound(const Model& m, const std::vector<StiffnessLink>& links) {
   // Eigenvalue contributions of each link at each of its ends, summed per end: stiffness (k x
   // flexibility) for the highest frequency, damping (c x flexibility) for the highest decay rate.
   // Each bound uses its own partition of the end masses (element eigenvalue theorem), so a stiff
@@ -252,16 +268,10 @@ TimeStepInfo estimateStableStep(const Model& m, const std::vector<StiffnessLink>
       lam += l.stiffness > 0 ? ksum[key(l.b)] : 0.0;
       mu += l.damping > 0 ? csum[key(l.b)] : 0.0;
     }
-    double dt;
-    if (lam > 0) {
-      const double w = std::sqrt(lam);
-      const double xi = mu / (2.0 * w);
-      dt = 2.0 / w * (std::sqrt(1.0 + xi * xi) - xi);
-    } else if (mu > 0) {
-      dt = 2.0 / mu;  // a pure damper: the explicit decay limit
-    } else {
-      continue;
-    }
+    if (!(lam > 0) && !(mu > 0)) continue;
+    info.lam = std::max(info.lam, lam);  // the run combines the largest of each (conservative)
+    info.mu_fixed = std::max(info.mu_fixed, mu);
+    const double dt = dampedStableStep(lam, mu);
     if (dt < info.stable) {
       info.stable = dt;
       info.controlling = l.element;
@@ -278,11 +288,179 @@ TimeStepInfo estimateStableStep(const Model& m, const std::vector<StiffnessLink>
     if (top.size() == 5) break;
   }
   info.limiting = top;
+  info.mode = "per-end sums of the element bounds";
   return info;
 }
 
+// The largest model the assembled estimate handles: a dense symmetric eigenproblem of this size
+// costs a few ms at compile time; larger models (solid meshes) keep the per-end sums.
+constexpr int kMaxAssembledDofs = 300;
+
+// A body or node that moves under the forces for at least part of the run.
+bool isFree(const Model& m, const PointHandle& h) {
+  switch (h.kind) {
+    case PointHandle::Kind::Ground:
+      return false;
+    case PointHandle::Kind::Node: {
+      const size_t i = static_cast<size_t>(h.index);
+      if (m.nodes.inv_mass[i] <= 0) return false;
+      return !(m.node_motion[i] >= 0 &&
+               m.motions[static_cast<size_t>(m.node_motion[i])].until >= m.sim.end_time);
+    }
+    case PointHandle::Kind::Body: {
+      const size_t i = static_cast<size_t>(h.index);
+      if (m.bodies.inv_mass[i] <= 0 || m.body_three_point[i] >= 0) return false;
+      return !(m.body_motion[i] >= 0 &&
+               m.motions[static_cast<size_t>(m.body_motion[i])].until >= m.sim.end_time);
+    }
+  }
+  return false;
+}
+
+// The bound matrices K = sum k g g^T and C = sum c g g^T of the links, with each link at its
+// largest tangent stiffness, assembled in mass-normalised coordinates (M^-1/2 K M^-1/2), and their
+// largest eigenvalues: omega_max^2 and the largest decay rate of the whole model (Rayleigh: no
+// mode of the real tangent exceeds them while no element exceeds its largest slope). Exact for
+// linear models; the per-end sums (sumBound) over-estimate chains of light bodies by 2-4x.
+// Empty when a link ends on more free degrees of freedom than kMaxAssembledDofs.
+std::optional<TimeStepInfo> assembledBound(const Model& m,
+                                           const std::vector<StiffnessLink>& links) {
+  std::vector<int> body_dof(m.bodies.size(), -1), node_dof(m.nodes.size(), -1);
+  std::vector<double> inv_sqrt_mass;  // per DOF
+  auto dofOf = [&](const PointHandle& h) -> int {
+    if (!isFree(m, h)) return -1;
+    const size_t i = static_cast<size_t>(h.index);
+    if (h.kind == PointHandle::Kind::Node) {
+      if (node_dof[i] < 0) {
+        node_dof[i] = static_cast<int>(inv_sqrt_mass.size());
+        for (int k = 0; k < 3; ++k) inv_sqrt_mass.push_back(std::sqrt(m.nodes.inv_mass[i]));
+      }
+      return node_dof[i];
+    }
+    if (body_dof[i] < 0) {
+      body_dof[i] = static_cast<int>(inv_sqrt_mass.size());
+      for (int k = 0; k < 3; ++k) inv_sqrt_mass.push_back(std::sqrt(m.bodies.inv_mass[i]));
+      for (int k = 0; k < 3; ++k) inv_sqrt_mass.push_back(std::sqrt(m.bodies.inv_inertia[i](k)));
+    }
+    return body_dof[i];
+  };
+  // each link's gradient: up to 6 entries per end (sparse), mass-normalised
+  struct Entry {
+    int dof;
+    double value;
+  };
+  std::vector<std::vector<Entry>> grads(links.size());
+  for (size_t e = 0; e < links.size(); ++e) {
+    const StiffnessLink& l = links[e];
+    for (int end = 0; end < 2; ++end) {
+      const PointHandle& h = end == 0 ? l.a : l.b;
+      const double sign = end == 0 ? -1.0 : 1.0;
+      const int d = dofOf(h);
+      if (d < 0) continue;
+      if (static_cast<int>(inv_sqrt_mass.size()) > kMaxAssembledDofs) return std::nullopt;
+      if (h.kind == PointHandle::Kind::Node) {
+        if (l.rotational) continue;  // nodes take no moment
+        for (int k = 0; k < 3; ++k) grads[e].push_back({d + k, sign * l.direction(k)});
+        continue;
+      }
+      const Mat3 R = m.bodies.q0[static_cast<size_t>(h.index)].toRotationMatrix();
+      // translation in world axes; rotation in principal axes (where the inertia is diagonal)
+      const Vec3 rot = l.rotational ? Vec3(R.transpose() * l.direction)
+                                    : Vec3(R.transpose() * (R * h.local).cross(l.direction));
+      if (!l.rotational)
+        for (int k = 0; k < 3; ++k) grads[e].push_back({d + k, sign * l.direction(k)});
+      for (int k = 0; k < 3; ++k) grads[e].push_back({d + 3 + k, sign * rot(k)});
+    }
+    for (Entry& g : grads[e]) g.value *= inv_sqrt_mass[static_cast<size_t>(g.dof)];
+  }
+  const int n = static_cast<int>(inv_sqrt_mass.size());
+  TimeStepInfo info;
+  info.stable = std::numeric_limits<double>::infinity();
+  if (n == 0) return info;
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n), C = Eigen::MatrixXd::Zero(n, n);
+  for (size_t e = 0; e < links.size(); ++e)
+    for (const Entry& gi : grads[e])
+      for (const Entry& gj : grads[e]) {
+        K(gi.dof, gj.dof) += links[e].stiffness * gi.value * gj.value;
+        C(gi.dof, gj.dof) += links[e].damping * gi.value * gj.value;
+      }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ek(K), ec(C);
+  const double lam = std::max(ek.eigenvalues()(n - 1), 0.0);
+  const double mu = std::max(ec.eigenvalues()(n - 1), 0.0);
+  info.lam = lam;
+  info.mu_fixed = mu;
+  if (!(lam > 0) && !(mu > 0)) return info;
+  info.stable = dampedStableStep(lam, mu);
+  // the mode that limits more: the stiffest (2 / omega) or the most damped (2 / decay rate)
+  const bool damping_controls = mu > 0 && (lam <= 0 || 2.0 / mu < 2.0 / std::sqrt(lam));
+  const Eigen::VectorXd phi =
+      damping_controls ? ec.eigenvectors().col(n - 1).eval() : ek.eigenvectors().col(n - 1).eval();
+  const double top = damping_controls ? mu : lam;
+  std::map<std::string, double> share;  // element -> fraction of the mode's eigenvalue
+  for (size_t e = 0; e < links.size(); ++e) {
+    double gphi = 0;
+    for (const Entry& g : grads[e]) gphi += g.value * phi(g.dof);
+    const double coef = damping_controls ? links[e].damping : links[e].stiffness;
+    // one element can give several links (segments, bushing axes): name it once
+    std::string name = links[e].element;
+    if (const auto p = name.find(" ("); p != std::string::npos && name.back() == ')') name.erase(p);
+    share[name] += coef * gphi * gphi / top;
+  }
+  for (const auto& [name, f] : share) info.mode_shares.emplace_back(f, name);
+  std::sort(info.mode_shares.rbegin(), info.mode_shares.rend());
+  if (info.mode_shares.size() > 5) info.mode_shares.resize(5);
+  info.controlling = info.mode_shares.empty() ? "" : info.mode_shares.front().second;
+  info.mode = fmt::format("{} mode: omega_max {:.4g} rad/s, largest decay rate {:.4g} 1/s",
+                          damping_controls ? "most damped" : "stiffest", std::sqrt(lam), mu);
+  return info;
+}
+
+}  // namespace
+
+TimeStepInfo estimateStableStep(const Model& m, const std::vector<StiffnessLink>& links) {
+  if (auto a = assembledBound(m, links)) return *a;
+  return sumBound(m, links);
+}
+
+double dampedStableStep(double lam, double mu) {
+  if (lam > 0) {
+    const double w = std::sqrt(lam);
+    const double xi = mu / (2.0 * w);
+    return 2.0 / w * (std::sqrt(1.0 + xi * xi) - xi);
+  }
+  return mu > 0 ? 2.0 / mu : std::numeric_limits<double>::infinity();  // a pure damper
+}
+
+namespace {
+
+// The rate-dependent ligaments' links with the flexibility of their ends, for the runner.
+void collectRateLinks(const Model& m, const std::vector<StiffnessLink>& links, TimeStepInfo& info) {
+  std::map<EndKey, std::int32_t> ends;
+  for (const StiffnessLink& l : links) {
+    if (l.rate_ligament < 0) continue;
+    TimeStepInfo::RateLink r;
+    r.ligament = l.rate_ligament;
+    r.damping_per_newton = l.rate_damping_per_newton;
+    const std::array<const PointHandle*, 2> hs{&l.a, &l.b};
+    for (size_t k = 0; k < 2; ++k) {
+      const double f = flexibility(m, *hs[k], l);
+      if (!(f > 0)) continue;
+      const EndKey key{static_cast<int>(hs[k]->kind), hs[k]->index};
+      const auto it = ends.emplace(key, static_cast<std::int32_t>(ends.size())).first;
+      r.end[k] = it->second;
+      r.flex[k] = f;
+    }
+    info.rate_links.push_back(r);
+  }
+  info.rate_ends = static_cast<std::int32_t>(ends.size());
+}
+
+}  // namespace
+
 TimeStepInfo chooseTimeStep(const Model& m) {
-  TimeStepInfo info = estimateStableStep(m, collectStiffnessLinks(m));
+  const std::vector<StiffnessLink> links = collectStiffnessLinks(m);
+  TimeStepInfo info = estimateStableStep(m, links);
+  collectRateLinks(m, links, info);
   forces::addSolidStableSteps(m, info);  // hexahedra and contact penalties
   const auto& sim = m.sim;
   // mass-proportional damping c: explicit decay limit dt < 2 / c

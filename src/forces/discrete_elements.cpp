@@ -103,6 +103,7 @@ void accumulateLigaments(const Model& m, State& s, bool first) {
     s.ligament_length[i] = k.length;
     s.ligament_rate[i] = k.rate;
     s.ligament_force[i] = T;
+    s.ligament_static_force[i] = L.scale[i] * r.static_force;
     s.ligament_energy[i] = U;
   }
   s.energy.internal += stored;

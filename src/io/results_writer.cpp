@@ -41,13 +41,15 @@ nlohmann::json makeSummary(const Model& m, const RunResult& r) {
   j["dt_stable"] = std::isfinite(m.dt.stable) ? json(m.dt.stable) : json(nullptr);
   j["dt_controlling"] = m.dt.controlling;
   j["dt_reason"] = m.dt.reason;
-  if (!m.solids.empty()) {
-    j["dt_reductions"] =
-        r.dt_reductions;  // the step followed the solids' element/contact steps: dt_min < dt_mean
+  if (!m.solids.empty() || !m.dt.rate_links.empty()) {
+    // the step followed the solids' element/contact steps or the rate-dependent ligaments
+    j["dt_reductions"] = r.dt_reductions;
     if (!r.dt_min_controlling.empty()) {
       j["dt_min_time"] = r.dt_min_time;
       j["dt_min_controlling"] = r.dt_min_controlling;
     }
+  }
+  if (!m.solids.empty()) {
     j["solids"] = solidsInfo(m);
     // dynamic mass scaling: what the run added on top of the initial mass scaling (kg)
     j["solids"]["added_mass_during_run"] = r.added_mass_during_run;
@@ -66,7 +68,7 @@ nlohmann::json makeSummary(const Model& m, const RunResult& r) {
   j["start_time"] = m.sim.start_time;
   j["end_time"] = r.time.empty() ? m.sim.start_time : r.time.back();
   j["total_mass"] = m.totalMass();
-  if (r.settling.evaluated)
+  if (r.settling.evaluated) {
     j["settling"] = {{"end_time", r.settling.time},
                      {"max_speed", r.settling.max_speed},
                      {"fastest_body", r.settling.body},
@@ -77,6 +79,13 @@ nlohmann::json makeSummary(const Model& m, const RunResult& r) {
                       "at the end of the settling phase (simulation.settle_end): the largest CG "
                       "speed and the largest "
                       "angular speed over the bodies not held by a prescribed motion"}};
+    // simulation.settle_tolerance: when the converged settling ended (the speeds are those
+    // there, before the bodies were stopped and the clock moved to settle_end), or why it could not
+    if (!std::isnan(r.settling.converged_time))
+      j["settling"]["converged_time"] = r.settling.converged_time;
+    if (!r.settling.early_end_blocker.empty())
+      j["settling"]["early_end_blocked_by"] = r.settling.early_end_blocker;
+  }
   j["energy"] = {
       {"kinetic", r.energy.kinetic},
       {"kinetic_discrete", r.energy.kinetic_discrete},

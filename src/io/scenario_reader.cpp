@@ -180,6 +180,8 @@ void readSimulation(TableReader& r, Spec& spec) {
   s.settle_end = r.number("settle_end", 0.0, Range::closed(s.start_time, 0.0));
   s.settle_activation_ramp =
       r.number("settle_activation_ramp", 0.0, Range::closed(0.0, s.settle_end - s.start_time));
+  s.settle_tolerance = r.number("settle_tolerance", 0.0, {0.0, 1.0, false, true});
+  s.settle_window = r.number("settle_window", 0.02, Range::positive());
   r.finish();
 }
 

@@ -134,9 +134,26 @@ struct TimeStepInfo {
   double stable = 0;        // s, largest stable step of the model (before the safety factor)
   std::string controlling;  // "spring 'k1'", ...
   std::vector<std::pair<double, std::string>>
-      limiting;        // the smallest element steps (s), ascending
-  double chosen = 0;   // s, the step used
-  std::string reason;  // how it was chosen
+      limiting;  // the smallest element steps (s), ascending (per-end sums and solids)
+  // assembled estimate: the elements with the largest shares (fraction) of the limiting mode
+  std::vector<std::pair<double, std::string>> mode_shares;
+  std::string mode;  // how the discrete elements' step was bounded, and by which mode
+  // The part of the bound that follows the run (run/adaptive_step.hpp): omega_max^2 (1/s^2) and
+  // the largest decay rate (1/s) of the elements with fixed coefficients, and the rate-dependent
+  // ligaments, whose damping F_c dm/d(rate) grows with their static force F_c: per end (a body or
+  // node: `end`, -1 for ground and held ones) the flexibility along the ligament (1/kg) and the
+  // damping per newton of force (s/m).
+  double lam = 0, mu_fixed = 0;
+  struct RateLink {
+    std::int32_t ligament = -1;
+    std::array<std::int32_t, 2> end{-1, -1};
+    std::array<double, 2> flex{0.0, 0.0};
+    double damping_per_newton = 0;
+  };
+  std::vector<RateLink> rate_links;
+  std::int32_t rate_ends = 0;  // distinct ends of rate_links
+  double chosen = 0;           // s, the step used
+  std::string reason;          // how it was chosen
 };
 
 struct Model {

@@ -315,6 +315,13 @@ struct SimulationSpec {
   // s: muscle activations rise linearly from 0 at start_time to their value at start_time + this
   // (within the settling), so the muscles load the model gradually (0: in full from the start)
   double settle_activation_ramp = 0.0;
+  // The settling ends early, once converged (dynamic relaxation convergence, LS-DYNA
+  // *CONTROL_DYNAMIC_RELAXATION DRTOL): when the kinetic energy has stayed below this fraction of
+  // its largest value in the settling for settle_window seconds and nothing changes with time
+  // until settle_end, the free bodies and nodes are stopped and the clock jumps to settle_end
+  // (run/settling.hpp). 0: settle until settle_end.
+  double settle_tolerance = 0.0;
+  double settle_window = 0.02;  // s
   /// The factor of every muscle's activation at time t (s): the settling ramp, else 1.
   [[nodiscard]] double activationRamp(double t) const {
     if (!(settle_activation_ramp > 0) || t >= start_time + settle_activation_ramp) return 1.0;

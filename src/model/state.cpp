@@ -43,12 +43,17 @@ State makeState(const Model& m) {
                   &s.muscle_passive, &s.muscle_damping, &s.muscle_activation, &s.muscle_energy})
     v->assign(nm, 0.0);
   s.muscle_degenerate.assign(nm, 0);
+  const size_t npp = m.paths.point.size();
+  for (auto* v : {&s.path_x, &s.path_v, &s.path_r}) v->assign(npp, Vec3::Zero());
+  s.body_w_world.assign(nb, Vec3::Zero());
   const size_t ng = m.general_springs.size();
   for (auto* v : {&s.gspring_length, &s.gspring_rate, &s.gspring_force}) v->assign(ng, 0.0);
   s.gspring_state.assign(ng, {});
   const size_t nl = m.ligaments.size();
-  for (auto* v : {&s.ligament_length, &s.ligament_rate, &s.ligament_force, &s.ligament_energy})
+  for (auto* v : {&s.ligament_length, &s.ligament_rate, &s.ligament_force, &s.ligament_energy,
+                  &s.ligament_static_force})
     v->assign(nl, 0.0);
+  s.rate_end_sum.assign(static_cast<size_t>(m.dt.rate_ends), 0.0);
   s.ligament_state.assign(nl, {});
   s.ligament_failure_time.assign(nl, std::numeric_limits<double>::quiet_NaN());
   s.ligament_failure_deflection.assign(nl, std::numeric_limits<double>::quiet_NaN());

@@ -75,9 +75,15 @@ struct State {
   // force evaluation (m, m/s, N)
   std::vector<double> muscle_length, muscle_rate, muscle_force, muscle_active, muscle_passive,
       muscle_damping, muscle_activation, muscle_energy;
+  // path points (PathTable::point) at the current force evaluation: world position (m), velocity
+  // (m/s) and offset from the body's CG (m, world; zero for ground and node points)
+  std::vector<Vec3> path_x, path_v, path_r;
+  std::vector<Vec3> body_w_world;  // rad/s, angular velocity of each body in world axes
   std::vector<double> gspring_length, gspring_rate, gspring_force;
   std::vector<forces::general_spring::State> gspring_state;
   std::vector<double> ligament_length, ligament_rate, ligament_force, ligament_energy;
+  std::vector<double> ligament_static_force;  // N, scale x (1 - D) F_c(d): without the rate factor
+  std::vector<double> rate_end_sum;  // 1/s, scratch of the runner's step bound (TimeStepInfo)
   std::vector<forces::ligament::State> ligament_state;
   // ligament failure events (failure on): the time (s) of the first force evaluation at which the
   // effective deflection d passed the failure deflection d_f, and d then (m); NaN until it fails

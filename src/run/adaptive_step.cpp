@@ -1,14 +1,42 @@
 #include "run/adaptive_step.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "dynamics/timestep.hpp"
+
 namespace necksim {
 
-StepChange adaptSolidTimeStep(const Model& m, State& s, double t_next, bool on_grid) {
-  if (m.solids.empty() || m.sim.dt) return StepChange::Unchanged;
+double discreteStableStep(const Model& m, State& s) {
+  const TimeStepInfo& d = m.dt;
+  double mu = 0;
+  if (!d.rate_links.empty()) {
+    std::fill(s.rate_end_sum.begin(), s.rate_end_sum.end(), 0.0);
+    for (const auto& l : d.rate_links) {
+      const double c =
+          l.damping_per_newton * s.ligament_static_force[static_cast<size_t>(l.ligament)];
+      for (size_t k = 0; k < 2; ++k)
+        if (l.end[k] >= 0) s.rate_end_sum[static_cast<size_t>(l.end[k])] += c * l.flex[k];
+    }
+    for (const auto& l : d.rate_links) {
+      double e = 0;
+      for (size_t k = 0; k < 2; ++k)
+        if (l.end[k] >= 0) e += s.rate_end_sum[static_cast<size_t>(l.end[k])];
+      mu = std::max(mu, e);
+    }
+  }
+  return dampedStableStep(d.lam, d.mu_fixed + mu);
+}
+
+StepChange adaptTimeStep(const Model& m, State& s, double t_next, bool on_grid) {
+  if (m.sim.dt || (m.solids.empty() && m.dt.rate_links.empty())) return StepChange::Unchanged;
+  const double now =
+      m.solids.empty()
+          ? discreteStableStep(m, s)
+          : std::min(s.solids.dt, m.dt.rate_links.empty() ? s.solids.dt : discreteStableStep(m, s));
   // (a relative margin of 1e-9 keeps rounding from lowering a step that is exactly at its limit)
-  const double allowed = m.sim.dt_safety * s.solids.dt * (1.0 + 1e-9);
+  const double allowed = m.sim.dt_safety * now * (1.0 + 1e-9);
   if (!std::isfinite(allowed))
     return StepChange::Unchanged;  // NaN: the instability watch reports it
   if (!(allowed >= kMinStepRatio * m.dt.chosen)) return StepChange::Collapsed;
@@ -30,6 +58,24 @@ StepChange adaptSolidTimeStep(const Model& m, State& s, double t_next, bool on_g
   }
   if (lowered) ++ss.dt_reductions;
   return lowered ? StepChange::Lowered : StepChange::Unchanged;
+}
+
+std::string stepController(const Model& m, State& s) {
+  const double discrete = discreteStableStep(m, s);
+  if (!m.solids.empty() && s.solids.dt <= discrete) return solidStepController(m, s);
+  size_t most = 0;
+  double force = -1;
+  for (const auto& l : m.dt.rate_links) {
+    const size_t i = static_cast<size_t>(l.ligament);
+    if (s.ligament_static_force[i] > force) {
+      force = s.ligament_static_force[i];
+      most = i;
+    }
+  }
+  if (force < 0) return "";
+  return fmt::format(
+      "rate-dependent ligaments (step {:.3g} s; most loaded: ligament '{}', {:.4g} N)", discrete,
+      m.ligaments.name[most], force);
 }
 
 std::string solidStepController(const Model& m, const State& s) {

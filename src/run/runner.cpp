@@ -10,6 +10,7 @@
 #include "forces/solid_blocks.hpp"
 #include "run/adaptive_step.hpp"
 #include "run/output_size.hpp"
+#include "run/settling.hpp"
 #include "sensors/sensors.hpp"
 #include "solids/hex8.hpp"
 
@@ -217,7 +218,7 @@ RunResult run(const Model& m, State& s, const RunOptions& opt) {
     }
     return false;
   };
-  sampleIfDue();
+  const bool sampled0 = sampleIfDue();
   // animation frames: body poses (user frames) and line elements
   const double anim_dt = std::max(m.output.animation_interval, interval);
   std::int64_t next_frame = 0;
@@ -232,16 +233,29 @@ RunResult run(const Model& m, State& s, const RunOptions& opt) {
     }
   };
   frameIfDue();
+  // the state at t0 may already need a smaller step than the compiled one (loaded ligaments)
+  if (adaptTimeStep(m, s, m.output_start + static_cast<double>(next_k) * interval, sampled0) ==
+      StepChange::Collapsed)
+    r.failure = fmt::format(
+        "unstable: the stable step at t = {:.6g} s is below {:.3g} x the "
+        "compiled step {:.4g} s: {}",
+        s.time, kMinStepRatio, m.dt.chosen, stepController(m, s));
   double dt_sum = 0, dt_min = s.dt;
   const std::int64_t steps0 = s.steps;
   auto last_progress = t_wall0;
   const double limit = m.sim.energy_error_limit;
   const bool settles = m.sim.start_time < m.sim.settle_end - 0.5 * s.dt;
-  while (s.time < t_end - 0.5 * s.dt) {
+  SettleWatch settle_watch = makeSettleWatch(m);
+  r.settling.early_end_blocker = settle_watch.blocker;
+  while (r.failure.empty() && s.time < t_end - 0.5 * s.dt) {
     step(m, s);
-    if (settles && !r.settling.evaluated && s.time >= m.sim.settle_end - 0.5 * s.dt) {
+    // a converged settling ends here: the state as it is, the clock at settle_end
+    const bool converged = settles && settlingConverged(m, s, settle_watch);
+    if (converged) r.settling.converged_time = s.time;
+    if (settles && !r.settling.evaluated &&
+        (converged || s.time >= m.sim.settle_end - 0.5 * s.dt)) {
       r.settling.evaluated = true;
-      r.settling.time = s.time;
+      r.settling.time = converged ? m.sim.settle_end : s.time;
       for (size_t b = 0; b < m.bodies.size(); ++b) {
         if (m.bodies.fixed[b] || m.body_three_point[b] >= 0) continue;
         if (m.body_motion[b] >= 0 &&
@@ -258,12 +272,15 @@ RunResult run(const Model& m, State& s, const RunOptions& opt) {
         }
       }
     }
+    if (converged) restAt(m, s, m.sim.settle_end);  // after the speeds are recorded
     dt_sum += s.dt;
     if (s.dt < dt_min) {
-      // a new smallest step (rare: the step only goes down when the solids lower it)
+      // a new smallest step (the step only goes down when the solids or the rate-dependent
+      // ligaments lower it)
       dt_min = s.dt;
       r.dt_min_time = s.time;
-      r.dt_min_controlling = forces::smallestSolidStep(m, s);
+      r.dt_min_controlling =
+          m.solids.empty() ? stepController(m, s) : forces::smallestSolidStep(m, s);
     }
     // instability watch
     const EnergyState& e = s.energy;
@@ -331,15 +348,16 @@ RunResult run(const Model& m, State& s, const RunOptions& opt) {
           s.solids.blocks[most].added_mass);
       break;
     }
-    // solids: the element and contact steps change with the deformation (run/adaptive_step.hpp)
-    if (adaptSolidTimeStep(m, s, m.output_start + static_cast<double>(next_k) * interval,
-                           sampled) == StepChange::Collapsed) {
+    // solids and rate-dependent ligaments: their steps change with the state
+    // (run/adaptive_step.hpp)
+    if (adaptTimeStep(m, s, m.output_start + static_cast<double>(next_k) * interval, sampled) ==
+        StepChange::Collapsed) {
       r.failure = fmt::format(
           "unstable: the stable step fell below {:.3g} x the initial step {:.4g} s at t = {:.6g} s "
           "(step {}): {} is collapsing; "
           "hint: check the mesh and loads there (an element crushed flat or inverted), or a stiff "
           "penalty on a light body",
-          kMinStepRatio, m.dt.chosen, s.time, s.steps, solidStepController(m, s));
+          kMinStepRatio, m.dt.chosen, s.time, s.steps, stepController(m, s));
       break;
     }
     if (opt.progress && (s.steps & 1023) == 0) {

@@ -3,6 +3,7 @@
 // interval, watches for instability (non-finite state, energy balance error past the limit) and
 // reports progress.
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,10 @@ struct RunResult {
     bool evaluated = false;
     double time = 0, max_speed = 0, max_angular_speed = 0;
     std::string body, angular_body;
+    // s, when a converged settling ended early (run/settling.hpp; the speeds above are those
+    // there, before the bodies were stopped); NaN when it ran to settle_end
+    double converged_time = std::numeric_limits<double>::quiet_NaN();
+    std::string early_end_blocker;  // why settle_tolerance could not end it early ("" if none)
   } settling;
   // ligaments that started to fail (State::ligament_failure_time), in the order they failed
   struct LigamentFailure {
