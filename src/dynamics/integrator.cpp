@@ -245,6 +245,7 @@ void computeForces(const Model& m, State& s, bool first) {
   forces::accumulateMuscles(m, s, first);
   forces::accumulateGeneralSprings(m, s, first);
   forces::accumulateLigaments(m, s, first);
+  forces::applyPathSlotForces(m.paths, s);  // the last path element family is done
   forces::accumulateBushings(m, s, first);
   forces::accumulateEllipsoidContacts(m, s, first);
   if (!m.solids.empty()) {

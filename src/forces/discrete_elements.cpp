@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dynamics/kinematics.hpp"
 #include "forces/laws/bushing_damping.hpp"
 #include "forces/path.hpp"
 

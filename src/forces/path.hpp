@@ -2,8 +2,13 @@
 // Geometry of path elements (muscles with via points, ligaments, general springs): the length is
 // the sum of the segment lengths, the rate the sum of the segments' rates, and a tension T acts
 // along every segment, equal and opposite on the points it joins (frictionless via points). The
-// kernels read the point positions and velocities updatePathPoints() stores in the State.
-#include "dynamics/kinematics.hpp"
+// kernels read the point positions and velocities updatePathPoints() stores in the State, gather
+// the forces per point, and applyPathSlotForces() puts them on the bodies and nodes.
+#include <algorithm>
+#include <cmath>
+
+#include "model/model.hpp"
+#include "model/state.hpp"
 
 namespace necksim::forces {
 
@@ -12,73 +17,122 @@ struct PathKinematics {
   double rate = 0;    // m/s, lengthening positive
 };
 
-/// World position, velocity and (for body points) offset from the body's CG of every path point,
-/// once per force evaluation (State::path_x, path_v, path_r): the muscles, ligaments and springs
-/// that follow then read them instead of rotating each point twice.
+/// World position, velocity and (for body points) offset from the body's CG of every distinct
+/// path point, once per force evaluation (State::path, by PathTable slot: the points of a body are
+/// contiguous, so the rotation is applied in one loop over plain arrays), and the slot forces
+/// zeroed. The muscles, ligaments and springs that follow read these instead of rotating each
+/// point twice.
 inline void updatePathPoints(const PathTable& P, State& s) {
-  for (size_t b = 0; b < s.body_R.size(); ++b) s.body_w_world[b] = s.body_R[b] * s.body_w[b];
-  for (size_t j = 0; j < P.point.size(); ++j) {
-    const PointHandle& h = P.point[j];
-    const size_t i = static_cast<size_t>(h.index);
-    switch (h.kind) {
-      case PointHandle::Kind::Ground:
-        s.path_x[j] = h.local;
-        s.path_v[j].setZero();
-        s.path_r[j].setZero();
-        break;
-      case PointHandle::Kind::Body: {
-        const Vec3 r = s.body_R[i] * h.local;
-        s.path_r[j] = r;
-        s.path_x[j] = s.body_x[i] + r;
-        s.path_v[j] = s.body_v[i] + s.body_w_world[i].cross(r);
-        break;
-      }
-      case PointHandle::Kind::Node:
-        s.path_x[j] = s.node_x[i];
-        s.path_v[j] = s.node_v[i];
-        s.path_r[j].setZero();
-        break;
+  auto& q = s.path;
+  const size_t nb = P.body_slots.size() - 1;
+  for (size_t b = 0; b < nb; ++b) {
+    const Mat3& R = s.body_R[b];
+    const Vec3 w = R * s.body_w[b];  // world angular velocity
+    const Vec3& x = s.body_x[b];
+    const Vec3& v = s.body_v[b];
+    const double r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2), r10 = R(1, 0), r11 = R(1, 1),
+                 r12 = R(1, 2), r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
+    const size_t k1 = static_cast<size_t>(P.body_slots[b + 1]);
+    for (size_t k = static_cast<size_t>(P.body_slots[b]); k < k1; ++k) {
+      const double lx = P.local_x[k], ly = P.local_y[k], lz = P.local_z[k];
+      const double rx = r00 * lx + r01 * ly + r02 * lz;
+      const double ry = r10 * lx + r11 * ly + r12 * lz;
+      const double rz = r20 * lx + r21 * ly + r22 * lz;
+      q.rx[k] = rx;
+      q.ry[k] = ry;
+      q.rz[k] = rz;
+      q.x[k] = x.x() + rx;
+      q.y[k] = x.y() + ry;
+      q.z[k] = x.z() + rz;
+      q.vx[k] = v.x() + w.y() * rz - w.z() * ry;
+      q.vy[k] = v.y() + w.z() * rx - w.x() * rz;
+      q.vz[k] = v.z() + w.x() * ry - w.y() * rx;
     }
   }
+  for (size_t k = static_cast<size_t>(P.body_slots[nb]); k < P.slots(); ++k) {
+    const std::int32_t n = P.slot_node[k];
+    const Vec3 x = n < 0 ? Vec3(P.local_x[k], P.local_y[k], P.local_z[k])  // ground
+                         : s.node_x[static_cast<size_t>(n)];
+    const Vec3 v = n < 0 ? Vec3::Zero() : s.node_v[static_cast<size_t>(n)];
+    q.x[k] = x.x();
+    q.y[k] = x.y();
+    q.z[k] = x.z();
+    q.vx[k] = v.x();
+    q.vy[k] = v.y();
+    q.vz[k] = v.z();
+    q.rx[k] = q.ry[k] = q.rz[k] = 0.0;
+  }
+  std::fill(q.fx.begin(), q.fx.end(), 0.0);
+  std::fill(q.fy.begin(), q.fy.end(), 0.0);
+  std::fill(q.fz.begin(), q.fz.end(), 0.0);
 }
 
 /// Length and lengthening rate of path p from the points of updatePathPoints().
 inline PathKinematics pathKinematics(const State& s, const PathTable& P, size_t p) {
   PathKinematics k;
+  const auto& q = s.path;
   const size_t b = static_cast<size_t>(P.first(p)), e = static_cast<size_t>(P.end(p));
+  size_t i0 = static_cast<size_t>(P.slot[b]);
   for (size_t i = b + 1; i < e; ++i) {
-    const Vec3 d = s.path_x[i] - s.path_x[i - 1];
-    const double L = d.norm();
+    const size_t i1 = static_cast<size_t>(P.slot[i]);
+    const double dx = q.x[i1] - q.x[i0], dy = q.y[i1] - q.y[i0], dz = q.z[i1] - q.z[i0];
+    const double L = std::sqrt(dx * dx + dy * dy + dz * dz);
     k.length += L;
-    if (L > 1e-15) k.rate += d.dot(s.path_v[i] - s.path_v[i - 1]) / L;
+    if (L > 1e-15)
+      k.rate +=
+          (dx * (q.vx[i1] - q.vx[i0]) + dy * (q.vy[i1] - q.vy[i0]) + dz * (q.vz[i1] - q.vz[i0])) /
+          L;
+    i0 = i1;
   }
   return k;
 }
 
-/// Applies tension T (N, pulling the ends together) along every segment of path p: each point
-/// takes the pull of the segment after it minus that of the segment before it, once.
+/// Adds tension T (N, pulling the ends together) along every segment of path p to the slot forces:
+/// each segment pulls its two points toward each other (frictionless via points).
 inline void applyPathTension(State& s, const PathTable& P, size_t p, double T) {
   if (T == 0.0) return;
+  auto& q = s.path;
   const size_t b = static_cast<size_t>(P.first(p)), e = static_cast<size_t>(P.end(p));
-  Vec3 f_before = Vec3::Zero();  // pull of the segment ending at point j, toward its start
-  for (size_t j = b; j < e; ++j) {
-    Vec3 f_after = Vec3::Zero();  // pull of the segment starting at point j, toward its end
-    if (j + 1 < e) {
-      const Vec3 d = s.path_x[j + 1] - s.path_x[j];
-      const double L = d.norm();
-      if (L > 1e-15) f_after = (T / L) * d;
+  size_t i0 = static_cast<size_t>(P.slot[b]);
+  for (size_t i = b + 1; i < e; ++i) {
+    const size_t i1 = static_cast<size_t>(P.slot[i]);
+    const double dx = q.x[i1] - q.x[i0], dy = q.y[i1] - q.y[i0], dz = q.z[i1] - q.z[i0];
+    const double L = std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (L > 1e-15) {
+      const double c = T / L;  // on the first point of the segment, toward the second
+      q.fx[i0] += c * dx;
+      q.fy[i0] += c * dy;
+      q.fz[i0] += c * dz;
+      q.fx[i1] -= c * dx;
+      q.fy[i1] -= c * dy;
+      q.fz[i1] -= c * dz;
     }
-    const Vec3 f = f_after - f_before;
-    f_before = f_after;
-    const PointHandle& h = P.point[j];
-    const size_t i = static_cast<size_t>(h.index);
-    if (h.kind == PointHandle::Kind::Body) {
-      s.body_f[i] += f;
-      s.body_t[i] += s.path_r[j].cross(f);
-    } else if (h.kind == PointHandle::Kind::Node) {
-      s.node_f[i] += f;
-    }
+    i0 = i1;
   }
+}
+
+/// Moves the slot forces of the path elements onto their bodies (force and moment about the CG)
+/// and nodes; call once after the last path element of the evaluation.
+inline void applyPathSlotForces(const PathTable& P, State& s) {
+  const auto& q = s.path;
+  const size_t nb = P.body_slots.size() - 1;
+  for (size_t b = 0; b < nb; ++b) {
+    double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
+    const size_t k1 = static_cast<size_t>(P.body_slots[b + 1]);
+    for (size_t k = static_cast<size_t>(P.body_slots[b]); k < k1; ++k) {
+      fx += q.fx[k];
+      fy += q.fy[k];
+      fz += q.fz[k];
+      tx += q.ry[k] * q.fz[k] - q.rz[k] * q.fy[k];
+      ty += q.rz[k] * q.fx[k] - q.rx[k] * q.fz[k];
+      tz += q.rx[k] * q.fy[k] - q.ry[k] * q.fx[k];
+    }
+    s.body_f[b] += Vec3(fx, fy, fz);
+    s.body_t[b] += Vec3(tx, ty, tz);
+  }
+  for (size_t k = static_cast<size_t>(P.body_slots[nb]); k < P.slots(); ++k)
+    if (const std::int32_t n = P.slot_node[k]; n >= 0)
+      s.node_f[static_cast<size_t>(n)] += Vec3(q.fx[k], q.fy[k], q.fz[k]);
 }
 
 }  // namespace necksim::forces

@@ -4,6 +4,7 @@
 // ligaments, Panjabi 2001 segments, VIVA+ muscles): head, C1..C7 and a thorax body carrying T1,
 // T6 and the sternum; 6-DOF bushings at C0-C1 ... C7-T1 (lumped discs); ligaments at every level;
 // compression-only facets; the 161 Hill muscles of the paper's 19 groups. See docs/model/.
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -84,5 +85,10 @@ void registerHeadNeckBuilder();
 
 /// The 19 muscle groups of the paper's Table 1, in its order.
 const std::vector<std::string>& muscleGroups();
+
+/// How many builds so far took their postural activation (the static optimisation of a human
+/// activation state) from the process's cache of exact earlier solutions instead of solving again:
+/// the cases of a study share it (src/human/head_neck/activation.cpp).
+std::size_t posturalSolutionsReused();
 
 }  // namespace necksim::human

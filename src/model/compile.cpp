@@ -581,6 +581,8 @@ Model compile(const Spec& input) {
   compileChannels(spec, m, names);
   compileTissue(spec, m);  // range checks and tissue channels (model/compile_tissue.hpp)
 
+  indexPathSlots(m.paths, m.bodies.size());  // the kernels' layout of the path points
+
   // --- time step ----------------------------------------------------------------------------
   m.dt = chooseTimeStep(m);
   return m;

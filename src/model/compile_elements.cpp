@@ -1,7 +1,9 @@
 // compile() of the discrete element families: paths, Hill muscles, general nonlinear springs,
 // ligaments and 6-DOF bushings.
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "model/compile_context.hpp"
 #include "model/compile_controllers.hpp"
@@ -13,6 +15,57 @@ namespace hill = forces::hill;
 namespace act = forces::activation;
 namespace gs = forces::general_spring;
 namespace lig = forces::ligament;
+
+}  // namespace
+
+void indexPathSlots(PathTable& P, size_t bodies) {
+  // order: body points by body, then ground points, then node points; equal points merge
+  auto rank = [&](const PointHandle& h) {
+    switch (h.kind) {
+      case PointHandle::Kind::Body:
+        return static_cast<std::int64_t>(h.index);
+      case PointHandle::Kind::Ground:
+        return static_cast<std::int64_t>(bodies);
+      case PointHandle::Kind::Node:
+        return static_cast<std::int64_t>(bodies) + 1 + h.index;
+    }
+    return std::int64_t{0};
+  };
+  auto less = [&](const PointHandle& a, const PointHandle& b) {
+    const auto ra = rank(a), rb = rank(b);
+    if (ra != rb) return ra < rb;
+    const Vec3& u = a.local;
+    const Vec3& v = b.local;
+    return std::tie(u.x(), u.y(), u.z()) < std::tie(v.x(), v.y(), v.z());
+  };
+  std::vector<std::int32_t> order(P.point.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::int32_t>(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+    return less(P.point[static_cast<size_t>(a)], P.point[static_cast<size_t>(b)]);
+  });
+  P.slot.assign(P.point.size(), -1);
+  P.local_x.clear();
+  P.local_y.clear();
+  P.local_z.clear();
+  P.slot_node.clear();
+  P.body_slots.assign(bodies + 1, 0);
+  const PointHandle* prev = nullptr;
+  for (const std::int32_t i : order) {
+    const PointHandle& h = P.point[static_cast<size_t>(i)];
+    if (!prev || less(*prev, h)) {  // a new distinct point
+      P.local_x.push_back(h.local.x());
+      P.local_y.push_back(h.local.y());
+      P.local_z.push_back(h.local.z());
+      P.slot_node.push_back(h.kind == PointHandle::Kind::Node ? h.index : -1);
+      if (h.kind == PointHandle::Kind::Body) ++P.body_slots[static_cast<size_t>(h.index) + 1];
+    }
+    P.slot[static_cast<size_t>(i)] = static_cast<std::int32_t>(P.slot_node.size()) - 1;
+    prev = &h;
+  }
+  for (size_t b = 0; b < bodies; ++b) P.body_slots[b + 1] += P.body_slots[b];
+}
+
+namespace {
 
 // Adds a path to the model; returns its index and its initial length.
 int addPath(CompileContext& ctx, const std::vector<PointRef>& path, std::string_view kind,

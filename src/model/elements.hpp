@@ -31,10 +31,23 @@ enum class Family : int {
 struct PathTable {
   std::vector<std::int32_t> offset{0};
   std::vector<PointHandle> point;
+  // The distinct points of all paths, laid out for the kernels (forces/path.hpp): the points of
+  // body 0, then of body 1, ... (slots [body_slots[b], body_slots[b + 1])), then ground and node
+  // points. Structure of arrays: offsets from the CG in principal axes (m) for body slots, the
+  // world position for ground slots; the node index for node slots (-1 otherwise).
+  std::vector<std::int32_t> slot;  // per point: its slot
+  std::vector<double> local_x, local_y, local_z;
+  std::vector<std::int32_t> slot_node;
+  std::vector<std::int32_t> body_slots{0};  // size bodies + 1
   [[nodiscard]] size_t size() const { return offset.size() - 1; }
+  [[nodiscard]] size_t slots() const { return slot_node.size(); }
   [[nodiscard]] int first(size_t p) const { return offset[p]; }
   [[nodiscard]] int end(size_t p) const { return offset[p + 1]; }
 };
+
+/// Fills the slot layout of `P` (PathTable::slot ...) from its points, for a model of `bodies`
+/// bodies: equal points (same body or node and offset) share a slot.
+void indexPathSlots(PathTable& P, size_t bodies);
 
 struct MuscleTable {
   std::vector<std::string> name, group, side, role;

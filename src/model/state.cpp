@@ -43,9 +43,10 @@ State makeState(const Model& m) {
                   &s.muscle_passive, &s.muscle_damping, &s.muscle_activation, &s.muscle_energy})
     v->assign(nm, 0.0);
   s.muscle_degenerate.assign(nm, 0);
-  const size_t npp = m.paths.point.size();
-  for (auto* v : {&s.path_x, &s.path_v, &s.path_r}) v->assign(npp, Vec3::Zero());
-  s.body_w_world.assign(nb, Vec3::Zero());
+  auto& ps = s.path;
+  for (auto* v : {&ps.x, &ps.y, &ps.z, &ps.vx, &ps.vy, &ps.vz, &ps.rx, &ps.ry, &ps.rz, &ps.fx,
+                  &ps.fy, &ps.fz})
+    v->assign(m.paths.slots(), 0.0);
   const size_t ng = m.general_springs.size();
   for (auto* v : {&s.gspring_length, &s.gspring_rate, &s.gspring_force}) v->assign(ng, 0.0);
   s.gspring_state.assign(ng, {});

@@ -75,10 +75,12 @@ struct State {
   // force evaluation (m, m/s, N)
   std::vector<double> muscle_length, muscle_rate, muscle_force, muscle_active, muscle_passive,
       muscle_damping, muscle_activation, muscle_energy;
-  // path points (PathTable::point) at the current force evaluation: world position (m), velocity
-  // (m/s) and offset from the body's CG (m, world; zero for ground and node points)
-  std::vector<Vec3> path_x, path_v, path_r;
-  std::vector<Vec3> body_w_world;  // rad/s, angular velocity of each body in world axes
+  // path points by slot (PathTable::slot) at the current force evaluation, structure of arrays:
+  // world position (m), velocity (m/s), offset from the body's CG (m, world; zero for ground and
+  // node points) and the force the path elements put on it (N), until applyPathSlotForces()
+  struct PathSlots {
+    std::vector<double> x, y, z, vx, vy, vz, rx, ry, rz, fx, fy, fz;
+  } path;
   std::vector<double> gspring_length, gspring_rate, gspring_force;
   std::vector<forces::general_spring::State> gspring_state;
   std::vector<double> ligament_length, ligament_rate, ligament_force, ligament_energy;

@@ -7,9 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <variant>
 
 #include <nlohmann/json.hpp>
 
+#include "human/head_neck.hpp"
 #include "post/corridor.hpp"
 #include "run/outputs.hpp"
 #include "support/scenario.hpp"
@@ -109,4 +111,26 @@ TEST(FrontalNbdl, ControlledNeckAgainstTheVolunteers) {
   EXPECT_EQ(checked, static_cast<int>(ref["peaks"].size()));
   EXPECT_NEAR(ratings[0]["mean_overall"].get<double>(), ref["mean_overall"].get<double>(),
               ref["mean_overall_tolerance"].get<double>());
+}
+
+// The cases of a study share the static optimisation: a second build of the same posture with a
+// key that does not touch it (here the end time) takes the cached solution, bitwise the same.
+TEST(FrontalNbdl, StudyCasesShareThePosturalSolution) {
+  const std::string file = test::sourceDir() + "/scenarios/frontal-nbdl-15g.toml";
+  const Model a = compile(io::readScenario(file));
+  const std::size_t before = human::posturalSolutionsReused();
+  const Model b = compile(io::readScenario(file, {"simulation.end_time=0.1"}));
+  EXPECT_GT(human::posturalSolutionsReused(), before);
+  ASSERT_EQ(a.muscles.size(), b.muscles.size());
+  size_t constant = 0;
+  for (size_t i = 0; i < a.muscles.size(); ++i) {
+    const auto* x = std::get_if<forces::activation::Constant>(&a.muscles.activation[i]);
+    const auto* y = std::get_if<forces::activation::Constant>(&b.muscles.activation[i]);
+    ASSERT_EQ(x == nullptr, y == nullptr);
+    if (x) {
+      EXPECT_EQ(x->level, y->level) << a.muscles.name[i];
+      ++constant;
+    }
+  }
+  EXPECT_GT(constant, 0u);
 }

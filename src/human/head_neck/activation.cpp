@@ -1,9 +1,109 @@
 // Head-neck builder: the postural activation (static optimisation) and postural tone.
 #include <algorithm>
 #include <cstdlib>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "core/nnls.hpp"
 #include "human/head_neck/builder.hpp"
+
+namespace necksim::human::detail {
+namespace {
+
+// Solutions of the static optimisation by their exact inputs, shared by every model the process
+// compiles: the cases of a sweep or study mostly differ in keys that leave the posture and the
+// muscles alone, and one solve of 161 muscles takes about a second while a look-up takes
+// microseconds. The key is the whole input (compared exactly, not by a hash), so a hit returns
+// bitwise what the solve would. Bounded (oldest out first), thread-safe (studies compile cases on
+// several threads).
+class PosturalSolutionCache {
+ public:
+  std::optional<Eigen::VectorXd> find(const std::vector<double>& key) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& [k, x] : entries_)
+      if (k == key) {
+        ++hits_;
+        return x;
+      }
+    return std::nullopt;
+  }
+  std::size_t hits() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return hits_;
+  }
+  void add(std::vector<double> key, Eigen::VectorXd x) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (entries_.size() == kCapacity) entries_.pop_front();
+    entries_.emplace_back(std::move(key), std::move(x));
+  }
+
+ private:
+  static constexpr size_t kCapacity = 8;
+  std::mutex mutex_;
+  std::size_t hits_ = 0;
+  std::deque<std::pair<std::vector<double>, Eigen::VectorXd>> entries_;
+};
+
+PosturalSolutionCache& posturalCache() {
+  static PosturalSolutionCache cache;
+  return cache;
+}
+
+bool upperCervical(const std::string& joint) {
+  return joint == "C0-C1" || joint == "C1-C2";
+}
+
+std::vector<double> posturalKey(const Eigen::MatrixXd& A, const Eigen::VectorXd& rhs,
+                                const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                                const std::vector<std::string>& joints, bool balance) {
+  std::vector<double> k{static_cast<double>(A.rows()), static_cast<double>(A.cols()),
+                        balance ? 1.0 : 0.0};
+  for (const std::string& j : joints) k.push_back(upperCervical(j) ? 1.0 : 0.0);
+  for (const Eigen::VectorXd* v : {&rhs, &lo, &hi}) k.insert(k.end(), v->begin(), v->end());
+  k.insert(k.end(), A.data(), A.data() + A.size());
+  return k;
+}
+
+// The static optimisation proper: the bounded least-squares compromise, then (balance) the least
+// change that balances exactly every joint the muscles can balance.
+NnlsResult solvePostural(const Eigen::MatrixXd& A, const Eigen::VectorXd& rhs,
+                         const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                         const std::vector<std::string>& joints, bool balance) {
+  const Eigen::Index nj = A.rows(), n = A.cols();
+  NnlsResult r = boundedLeastSquares(A, rhs, lo, hi, 1e-6);
+  if (balance) {
+    // the least change of the preset levels (min |da|) that balances exactly every joint the
+    // muscles can balance; the upper cervical joints, out of reach without the suboccipital
+    // muscles, are left to postural_tone (a least-squares fit there would switch whole groups
+    // off to approach them)
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index jj = 0; jj < nj; ++jj) {
+      if (!upperCervical(joints[static_cast<size_t>(jj / 3)])) rows.push_back(jj);
+    }
+    Eigen::MatrixXd Ar(static_cast<Eigen::Index>(rows.size()), n);
+    Eigen::VectorXd br(static_cast<Eigen::Index>(rows.size()));
+    for (size_t k = 0; k < rows.size(); ++k) {
+      Ar.row(static_cast<Eigen::Index>(k)) = A.row(rows[k]);
+      br(static_cast<Eigen::Index>(k)) = rhs(rows[k]);
+    }
+    const NnlsResult exact = boundedLeastNorm(Ar, br, lo, hi, 1e-6, 2000);  // N m, Newton steps
+    if (exact.converged) r = exact;
+  }
+  return r;
+}
+
+}  // namespace
+
+}  // namespace necksim::human::detail
+
+namespace necksim::human {
+std::size_t posturalSolutionsReused() {
+  return detail::posturalCache().hits();
+}
+}  // namespace necksim::human
 
 namespace necksim::human::detail {
 
@@ -67,25 +167,13 @@ void Builder::solvePosturalActivation() {
   // smallest set); the rest is carried by the passive joints and found by the settling phase.
   const Eigen::VectorXd lo = o_.postural_balance ? Eigen::VectorXd(-a0) : Eigen::VectorXd::Zero(n);
   const Eigen::VectorXd hi = Eigen::VectorXd::Ones(n) - a0;
-  NnlsResult r = boundedLeastSquares(A, rhs, lo, hi, 1e-6);
-  if (o_.postural_balance) {
-    // the least change of the preset levels (min |da|) that balances exactly every joint the
-    // muscles can balance; the upper cervical joints, out of reach without the suboccipital
-    // muscles, are left to postural_tone (a least-squares fit there would switch whole groups
-    // off to approach them)
-    std::vector<Eigen::Index> rows;
-    for (Eigen::Index jj = 0; jj < nj; ++jj) {
-      const std::string& jn = joints[static_cast<size_t>(jj / 3)];
-      if (jn != "C0-C1" && jn != "C1-C2") rows.push_back(jj);
-    }
-    Eigen::MatrixXd Ar(static_cast<Eigen::Index>(rows.size()), n);
-    Eigen::VectorXd br(static_cast<Eigen::Index>(rows.size()));
-    for (size_t k = 0; k < rows.size(); ++k) {
-      Ar.row(static_cast<Eigen::Index>(k)) = A.row(rows[k]);
-      br(static_cast<Eigen::Index>(k)) = rhs(rows[k]);
-    }
-    const NnlsResult exact = boundedLeastNorm(Ar, br, lo, hi, 1e-6, 2000);  // N m, Newton steps
-    if (exact.converged) r = exact;
+  std::vector<double> key = posturalKey(A, rhs, lo, hi, joints, o_.postural_balance);
+  NnlsResult r;
+  if (auto hit = posturalCache().find(key)) {
+    r.x = std::move(*hit);
+  } else {
+    r = solvePostural(A, rhs, lo, hi, joints, o_.postural_balance);
+    posturalCache().add(std::move(key), r.x);
   }
   const Eigen::VectorXd residual = A * r.x - rhs;
   postural_residual_.clear();
