@@ -3,7 +3,8 @@
 # commit in the same run: both binaries on the same machine, runs interleaved (baseline, current,
 # baseline, ...), the median of N of each. Rows:
 #   main     the main job, scenarios/rear-stemper-1.8.toml: solver wall time (summary.json)
-#   fe       the same with head_neck.discs = "fe": solver wall time
+#   fe       the same with head_neck.discs = "fe": solver wall time (the current binary on all
+#            cores, simulation.threads = nproc; the baseline had no threads)
 #   study    `necksim study activation` of the main job (6 runs): command wall time
 #   sweep    a sweep of the main job over SWEEP_RUNS cases (default 100; the issue's row is 1000:
 #            SWEEP_RUNS=1000), all cores: command wall time, and the same per 1000 runs
@@ -46,10 +47,14 @@ trap 'rm -rf "$tmp"' EXIT
 quiet=(--quiet --set output.report=false --set output.vtk=false --set output.iso_mme=false
        --set output.opensim=false)
 
+# Each binary runs the main job of its own commit (the scenario files of its tree: a scenario key
+# added since the baseline would be an input error there).
+tree() { [ "$1" = "$old" ] && echo "$bdir" || echo "$root"; }
 solver() {  # binary, extra args...: solver seconds of one run of the main job
   local bin=$1
   shift
-  "$bin" run scenarios/rear-stemper-1.8.toml --out "$tmp/run" "${quiet[@]}" "$@" > /dev/null 2>&1 || true
+  rm -f "$tmp/run/summary.json"
+  (cd "$(tree "$bin")" && "$bin" run scenarios/rear-stemper-1.8.toml --out "$tmp/run" "${quiet[@]}" "$@" > /dev/null 2>&1) || true
   /usr/bin/python3 -c "import json;print(json.load(open('$tmp/run/summary.json'))['wall_seconds'])"
 }
 wall() {  # command...: wall seconds
@@ -65,10 +70,12 @@ sweep_axis() {  # SWEEP_RUNS values of a parameter that changes every case a lit
 measure() {  # row binary
   case $1 in
     main) solver "$2" ;;
-    fe) solver "$2" --set 'head_neck.discs="fe"' ;;
-    study) wall "$2" study activation scenarios/rear-stemper-1.8.toml --out "$tmp/study" --quiet ;;
-    sweep) wall "$2" study sweep scenarios/rear-stemper-1.8.toml --vary "$(sweep_axis)" \
-             --case-outputs none --out "$tmp/sweep" --quiet ;;
+    fe) if [ "$2" = "$old" ]; then solver "$2" --set 'head_neck.discs="fe"'
+        else solver "$2" --set 'head_neck.discs="fe"' --set simulation.threads="$(nproc)"; fi ;;
+    study) (cd "$(tree "$2")" && wall "$2" study activation scenarios/rear-stemper-1.8.toml \
+             --out "$tmp/study" --quiet) ;;
+    sweep) (cd "$(tree "$2")" && wall "$2" study sweep scenarios/rear-stemper-1.8.toml \
+             --vary "$(sweep_axis)" --case-outputs none --out "$tmp/sweep" --quiet) ;;
   esac
 }
 med() { printf "%s\n" "$@" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }

@@ -30,11 +30,12 @@ void refreshBlockStep(SolidBlockState& bs) {
 
 }  // namespace
 
-void accumulateSolids(const Model& m, State& s, bool first) {
-  const auto& blocks = m.solids.blocks;
-  double stored_all = 0.0, work_all = 0.0;
-  for (size_t b = 0; b < blocks.size(); ++b) {
-    const SolidBlock& B = blocks[b];
+namespace {
+
+// One block's internal forces, energies and current step; touches only the block's nodes and state.
+void blockForces(const Model& m, State& s, size_t b, bool first) {
+  {
+    const SolidBlock& B = m.solids.blocks[b];
     SolidBlockState& bs = s.solids.blocks[b];
     const double* x = raw(s.node_x, B.node_base);
     const double* v = raw(s.node_v, B.node_base);
@@ -70,9 +71,8 @@ void accumulateSolids(const Model& m, State& s, bool first) {
     bs.hourglass_dissipated += t.hourglass_dissipation;
     bs.bulk_viscosity_dissipated += t.bulk_viscosity_dissipation;
     bs.work += work;
+    bs.work_step = first ? 0.0 : work;
     bs.stored = stored;
-    stored_all += stored;
-    if (!first) work_all += work;
     // current element step, with the mass-scaling factors
     if (bs.dt_factor.empty()) {
       bs.dt = t.dt_min;
@@ -80,6 +80,27 @@ void accumulateSolids(const Model& m, State& s, bool first) {
     } else {
       refreshBlockStep(bs);
     }
+  }
+}
+
+}  // namespace
+
+void accumulateSolids(const Model& m, State& s, bool first) {
+  auto& ss = s.solids;
+  if (ss.pool) {
+    // a task per group of blocks that share no node: the same sums as one thread, bitwise
+    auto task = [&](size_t g) {
+      for (const std::int32_t b : ss.block_groups[g])
+        blockForces(m, s, static_cast<size_t>(b), first);
+    };
+    ss.pool->run(ss.block_groups.size(), task);
+  } else {
+    for (size_t b = 0; b < m.solids.blocks.size(); ++b) blockForces(m, s, b, first);
+  }
+  double stored_all = 0.0, work_all = 0.0;  // in block order, whatever the threads
+  for (const SolidBlockState& bs : ss.blocks) {
+    stored_all += bs.stored;
+    work_all += bs.work_step;
   }
   s.energy.internal += stored_all;
   s.energy.work_internal += work_all;

@@ -182,6 +182,7 @@ void readSimulation(TableReader& r, Spec& spec) {
       r.number("settle_activation_ramp", 0.0, Range::closed(0.0, s.settle_end - s.start_time));
   s.settle_tolerance = r.number("settle_tolerance", 0.0, {0.0, 1.0, false, true});
   s.settle_window = r.number("settle_window", 0.02, Range::positive());
+  s.threads = static_cast<unsigned>(r.integer("threads", 1, 1, 256));
   r.finish();
 }
 

@@ -945,6 +945,23 @@ void initSolidsState(const Model& m, State& s) {
     bs.dt_element = B.dt0_element;
     bs.dt_factor = B.dt_factor;
   }
+  // groups of blocks over disjoint node ranges (overlapping ranges merge), for the threads
+  std::vector<std::int32_t> order(T.blocks.size());
+  for (size_t b = 0; b < order.size(); ++b) order[b] = static_cast<std::int32_t>(b);
+  std::stable_sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+    return T.blocks[static_cast<size_t>(a)].node_base < T.blocks[static_cast<size_t>(b)].node_base;
+  });
+  std::int64_t group_end = -1;
+  for (const std::int32_t b : order) {
+    const SolidBlock& B = T.blocks[static_cast<size_t>(b)];
+    if (s.solids.block_groups.empty() || B.node_base >= group_end)
+      s.solids.block_groups.emplace_back();
+    s.solids.block_groups.back().push_back(b);
+    group_end = std::max<std::int64_t>(group_end, std::int64_t{B.node_base} + B.node_count);
+  }
+  for (auto& g : s.solids.block_groups) std::sort(g.begin(), g.end());  // block order inside
+  if (m.sim.threads > 1 && s.solids.block_groups.size() > 1)
+    s.solids.pool = std::make_shared<ThreadPool>(m.sim.threads);
   s.solids.contacts.resize(T.contacts.size());
   for (size_t c = 0; c < T.contacts.size(); ++c) {
     ContactState& cs = s.solids.contacts[c];

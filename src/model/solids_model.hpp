@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,7 @@
 #include "core/curve.hpp"
 #include "core/error.hpp"
 #include "core/math.hpp"
+#include "core/thread_pool.hpp"
 #include "solids/fluid_cavity.hpp"
 #include "solids/hex8.hpp"
 
@@ -150,6 +152,7 @@ struct SolidBlockState {
   double hourglass_dissipated = 0.0;            // J, cumulative
   double bulk_viscosity_dissipated = 0.0;       // J, cumulative
   double work = 0.0;                            // J, cumulative work done on the block
+  double work_step = 0.0;                       // J, work done on it in the last evaluation
   double dt = 0.0;  // s, current smallest element step (mass scaling applied)
   int dt_element = -1;
   std::vector<double> dt_factor;  // (n_el) SolidBlock::dt_factor, raised by mass added in the run
@@ -195,6 +198,10 @@ struct SolidsState {
   // the target (collapsing; given no mass): block and element index, -1 if none
   int collapsed_block = -1, collapsed_element = -1;
   double collapsed_dt = 0.0;  // s, its material step then
+  // simulation.threads > 1: the blocks in groups that share no node (blocks on the same nodes
+  // stay together, in block order), one task per group on the pool (forces/solid_blocks.cpp)
+  std::shared_ptr<ThreadPool> pool;
+  std::vector<std::vector<std::int32_t>> block_groups;
 
   /// Sets dt to the smallest current step of the blocks, contacts and cavities (inf if none).
   void refreshStep() {

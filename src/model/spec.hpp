@@ -322,6 +322,9 @@ struct SimulationSpec {
   // (run/settling.hpp). 0: settle until settle_end.
   double settle_tolerance = 0.0;
   double settle_window = 0.02;  // s
+  // threads for the solid blocks inside each step (the calling one included); results are the
+  // same for any number (forces/solid_blocks.hpp)
+  unsigned threads = 1;
   /// The factor of every muscle's activation at time t (s): the settling ramp, else 1.
   [[nodiscard]] double activationRamp(double t) const {
     if (!(settle_activation_ramp > 0) || t >= start_time + settle_activation_ramp) return 1.0;

@@ -9,6 +9,9 @@
 namespace necksim {
 namespace {
 
+// m/s or rad/s: the rate of a prescribed DOF at rest (the drives set it exactly, up to rounding)
+constexpr double kStillRate = 1e-12;
+
 // Times at which a piecewise-linear curve must be compared to know it is constant on [a, b]: the
 // ends and the knots between (a polygon is constant on an interval iff it is at those points).
 std::vector<double> checkTimes(const LoadCurve& c, double a, double b) {
@@ -53,20 +56,30 @@ bool inputsConstant(const Model& m, const State& s, double a, double b) {
   for (const CompiledMotion& cm : m.motions) {
     if (cm.until <= a) continue;     // released already
     if (cm.until < b) return false;  // a release still to come
-    for (const auto* dofs : {&cm.trans, &cm.rot})
-      for (const CompiledDof& d : *dofs)
-        if (!dofStill(d, m.curves, t0, a, b)) return false;
     const size_t i = static_cast<size_t>(cm.index);
-    if (cm.is_body ? (s.body_v[i].squaredNorm() + s.body_w[i].squaredNorm() != 0.0)
-                   : s.node_v[i].squaredNorm() != 0.0)
-      return false;
+    const Vec3 v = cm.is_body ? s.body_v[i] : s.node_v[i];
+    const Vec3 w = cm.is_body ? Vec3(s.body_R[i] * s.body_w[i]) : Vec3::Zero();
+    for (int k = 0; k < 3; ++k) {
+      // a prescribed DOF holds still, and its rate is zero now (an initial velocity along an
+      // acceleration-driven axis would carry the body on); the free DOFs are dynamics, in the
+      // kinetic energy
+      const Vec3 n = cm.axes.col(k);
+      const CompiledDof& dt = cm.trans[static_cast<size_t>(k)];
+      const CompiledDof& dr = cm.rot[static_cast<size_t>(k)];
+      if (dt.kind != MotionKind::None &&
+          (!dofStill(dt, m.curves, t0, a, b) || std::abs(n.dot(v)) > kStillRate))
+        return false;
+      if (dr.kind != MotionKind::None &&
+          (!dofStill(dr, m.curves, t0, a, b) || std::abs(n.dot(w)) > kStillRate))
+        return false;
+    }
   }
   for (const CompiledThreePoint& tp : m.three_point) {
     for (const auto& point : tp.dof)
       for (const CompiledDof& d : point)
         if (!dofStill(d, m.curves, t0, a, b)) return false;
     const size_t i = static_cast<size_t>(tp.body);
-    if (s.body_v[i].squaredNorm() + s.body_w[i].squaredNorm() != 0.0) return false;
+    if (s.body_v[i].norm() > kStillRate || s.body_w[i].norm() > kStillRate) return false;
   }
   for (const double until : m.bushings.until)  // a settling constraint removed before b
     if (until > a && until < b) return false;

@@ -262,3 +262,31 @@ TEST(FeDiscs, AnnulusFibresFollowTheWallElementByElement) {
   }
   EXPECT_EQ(checked, 6);
 }
+
+// The FE-disc neck on two threads (simulation.threads: the solid blocks in groups that share no
+// node, a group per task) gives bitwise the channels of one thread: 5 ms of the settling and the
+// first 5 ms of the Stemper pulse.
+TEST(FeDiscs, TwoThreadsGiveBitwiseTheChannelsOfOne) {
+  const std::string file = test::sourceDir() + "/scenarios/rear-stemper-1.8.toml";
+  const std::vector<std::string> sets = {"head_neck.discs=\"fe\"", "simulation.start_time=-0.005",
+                                         "simulation.end_time=0.005",
+                                         "simulation.settle_tolerance=0"};
+  auto with = [&](const char* threads) {
+    std::vector<std::string> v = sets;
+    v.emplace_back(threads);
+    return compile(io::readScenario(file, v));
+  };
+  const Model one = with("simulation.threads=1"), two = with("simulation.threads=2");
+  State s2 = makeState(two);
+  ASSERT_TRUE(s2.solids.pool);
+  EXPECT_GT(s2.solids.block_groups.size(), 1u);
+  const RunResult a = run(one), b = run(two);
+  ASSERT_TRUE(a.completed) << a.failure;
+  ASSERT_TRUE(b.completed) << b.failure;
+  ASSERT_EQ(a.values.size(), b.values.size());
+  ASSERT_EQ(a.time.size(), b.time.size());
+  for (size_t c = 0; c < a.values.size(); ++c)
+    for (size_t k = 0; k < a.time.size(); ++k)
+      ASSERT_EQ(a.values[c][k], b.values[c][k]) << one.channels[c].name << " at t = " << a.time[k];
+  EXPECT_EQ(a.energy.error(), b.energy.error());
+}

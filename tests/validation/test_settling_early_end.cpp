@@ -24,12 +24,13 @@ double peakAbs(const std::vector<double>& v) {
   return p;
 }
 
-}  // namespace
-
-TEST(SettlingEarlyEnd, MainJobEventUnchangedWithFewerSteps) {
-  const Model early = stemper({});
+// the early and the full settling of the main job with `extra` overrides give the same event
+void expectSameEvent(const std::vector<std::string>& extra) {
+  std::vector<std::string> full_sets = extra;
+  full_sets.emplace_back("simulation.settle_tolerance=0");
+  const Model early = stemper(extra);
   ASSERT_GT(early.sim.settle_tolerance, 0.0) << "the main job settles with a tolerance";
-  const Model full = stemper({"simulation.settle_tolerance=0"});
+  const Model full = stemper(full_sets);
   const RunResult a = run(early), b = run(full);
   ASSERT_TRUE(a.completed) << a.failure;
   ASSERT_TRUE(b.completed) << b.failure;
@@ -51,6 +52,20 @@ TEST(SettlingEarlyEnd, MainJobEventUnchangedWithFewerSteps) {
     EXPECT_NEAR(pa, pb, 1e-3 * pb) << x["channel"];
   }
   EXPECT_LT(a.energy.relativeError(), 0.01);
+}
+
+}  // namespace
+
+TEST(SettlingEarlyEnd, MainJobEventUnchangedWithFewerSteps) {
+  expectSameEvent({});
+}
+
+// A case of the activation study: balanced co-contraction, the head held with its vertical free
+// during the settling (a drive with a free DOF: that DOF is dynamics, in the kinetic energy).
+TEST(SettlingEarlyEnd, ActivationStudyCaseWithTheHeadFreeVertically) {
+  expectSameEvent({"head_neck.activation=\"study_0.5\"",
+                   "head_neck.postural_activation=\"balance\"", "head_neck.postural_tone=true",
+                   "motion.head_hold.z=\"free\""});
 }
 
 TEST(SettlingEarlyEnd, RefusedWhileAnInputStillChanges) {
