@@ -145,10 +145,8 @@ std::vector<StiffnessLink> collectStiffnessLinks(const Model& m) {
   for (size_t i = 0; i < m.ligaments.size(); ++i) {
     const auto& p = m.ligaments.params[i];
     double k = m.ligaments.scale[i] * p.curve.maxAbsSlope();
-    double c = m.ligaments.scale[i] * p.damping;
-    if (p.rate_multiplier) {
-      k *= std::max(1.0, p.rate_multiplier->yMaxAbs());
-    }
+    const double c = m.ligaments.scale[i] * p.damping;
+    if (p.rate_multiplier) k *= std::max(1.0, p.rate_multiplier->yMaxAbs());
     const size_t first = links.size();
     addPath(m.ligaments.path[i], k, c, fmt::format("ligament '{}'", m.ligaments.name[i]));
     // F_c(d) m(rate) is a damper of coefficient F_c dm/d(rate): the run follows it with the force

@@ -79,15 +79,6 @@ void validate(const Params& p, const SourceLoc& loc, std::string_view name) {
   }
 }
 
-double maxStaticForce(const Params& p) {
-  if (!p.failure) return p.curve.yMaxAbs();
-  double f = std::abs(p.curve.value(p.failure_deflection));
-  const auto x = p.curve.x(), y = p.curve.y();
-  for (size_t k = 0; k < x.size(); ++k)
-    if (x[k] <= p.failure_deflection) f = std::max(f, std::abs(y[k]));
-  return f;
-}
-
 double damageAt(const Params& p, double max_deflection) {
   if (!p.failure || max_deflection <= p.failure_deflection) return 0.0;
   const double over = max_deflection - p.failure_deflection;

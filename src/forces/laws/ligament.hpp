@@ -75,11 +75,6 @@ struct Result {
 
 [[nodiscard]] Result evaluate(const Params& p, const State& in, double delta, double delta_dot);
 
-/// The largest static force F_c [N] the ligament can carry: the curve's largest value up to d_f
-/// when failure is on (damage takes it down beyond), else its largest knot value (with linear
-/// extrapolation a curve grows past its last knot: the bound then holds up to that knot).
-[[nodiscard]] double maxStaticForce(const Params& p);
-
 /// Damage D(d_max) [-] of the failure law above (0 when failure is off), without the history max.
 [[nodiscard]] double damageAt(const Params& p, double max_deflection);
 

@@ -42,7 +42,6 @@ TEST(ThreadPool, ManyShortRunsInARow) {
   std::vector<long> acc(4, 0);
   auto task = [&](std::size_t i) { acc[i] += static_cast<long>(i) + 1; };
   for (int step = 0; step < 20000; ++step) pool.run(acc.size(), task);
-  for (std::size_t i = 0; i < acc.size(); ++i)
-    EXPECT_EQ(acc[i], 20000L * static_cast<long>(i + 1));
+  for (std::size_t i = 0; i < acc.size(); ++i) EXPECT_EQ(acc[i], 20000L * static_cast<long>(i + 1));
   pool.run(0, task);  // nothing to do: returns
 }
