@@ -16,25 +16,38 @@
 namespace necksim {
 namespace {
 
-// Flexibility (inverse effective mass or inertia) of a point along a direction, at t0.
-double flexibility(const Model& m, const PointHandle& h, const StiffnessLink& l) {
+// A body or node that moves under the forces for at least part of the run.
+bool isFree(const Model& m, const PointHandle& h) {
   switch (h.kind) {
     case PointHandle::Kind::Ground:
-      return 0.0;
+      return false;
     case PointHandle::Kind::Node: {
       const size_t i = static_cast<size_t>(h.index);
-      if (m.node_motion[i] >= 0 &&
-          m.motions[static_cast<size_t>(m.node_motion[i])].until >= m.sim.end_time)
-        return 0.0;
-      return l.rotational ? 0.0 : m.nodes.inv_mass[i];
+      if (m.nodes.inv_mass[i] <= 0) return false;
+      return !(m.node_motion[i] >= 0 &&
+               m.motions[static_cast<size_t>(m.node_motion[i])].until >= m.sim.end_time);
     }
     case PointHandle::Kind::Body: {
       const size_t i = static_cast<size_t>(h.index);
-      // driven for the whole run: infinite mass (a drive that ends counts as free)
-      if (m.body_three_point[i] >= 0) return 0.0;
-      if (m.body_motion[i] >= 0 &&
-          m.motions[static_cast<size_t>(m.body_motion[i])].until >= m.sim.end_time)
-        return 0.0;
+      if (m.bodies.inv_mass[i] <= 0 || m.body_three_point[i] >= 0) return false;
+      return !(m.body_motion[i] >= 0 &&
+               m.motions[static_cast<size_t>(m.body_motion[i])].until >= m.sim.end_time);
+    }
+  }
+  return false;
+}
+
+// Flexibility (inverse effective mass or inertia) of a point along a direction, at t0; zero for
+// what is held (a drive that ends counts as free).
+double flexibility(const Model& m, const PointHandle& h, const StiffnessLink& l) {
+  if (!isFree(m, h)) return 0.0;
+  switch (h.kind) {
+    case PointHandle::Kind::Ground:
+      return 0.0;
+    case PointHandle::Kind::Node:
+      return l.rotational ? 0.0 : m.nodes.inv_mass[static_cast<size_t>(h.index)];
+    case PointHandle::Kind::Body: {
+      const size_t i = static_cast<size_t>(h.index);
       const Mat3 R = m.bodies.q0[i].toRotationMatrix();
       const Vec3 invI = m.bodies.inv_inertia[i];
       if (l.rotational) {
@@ -293,27 +306,6 @@ TimeStepInfo sumBound(const Model& m, const std::vector<StiffnessLink>& links) {
 // The largest model the assembled estimate handles: a dense symmetric eigenproblem of this size
 // costs a few ms at compile time; larger models (solid meshes) keep the per-end sums.
 constexpr int kMaxAssembledDofs = 300;
-
-// A body or node that moves under the forces for at least part of the run.
-bool isFree(const Model& m, const PointHandle& h) {
-  switch (h.kind) {
-    case PointHandle::Kind::Ground:
-      return false;
-    case PointHandle::Kind::Node: {
-      const size_t i = static_cast<size_t>(h.index);
-      if (m.nodes.inv_mass[i] <= 0) return false;
-      return !(m.node_motion[i] >= 0 &&
-               m.motions[static_cast<size_t>(m.node_motion[i])].until >= m.sim.end_time);
-    }
-    case PointHandle::Kind::Body: {
-      const size_t i = static_cast<size_t>(h.index);
-      if (m.bodies.inv_mass[i] <= 0 || m.body_three_point[i] >= 0) return false;
-      return !(m.body_motion[i] >= 0 &&
-               m.motions[static_cast<size_t>(m.body_motion[i])].until >= m.sim.end_time);
-    }
-  }
-  return false;
-}
 
 // The bound matrices K = sum k g g^T and C = sum c g g^T of the links, with each link at its
 // largest tangent stiffness, assembled in mass-normalised coordinates (M^-1/2 K M^-1/2), and their

@@ -67,6 +67,15 @@ inline void updatePathPoints(const PathTable& P, State& s) {
   std::fill(q.fz.begin(), q.fz.end(), 0.0);
 }
 
+/// The segment from slot i0 to slot i1: its components (m) and length.
+struct SlotSegment {
+  double dx, dy, dz, length;
+};
+inline SlotSegment slotSegment(const State::PathSlots& q, size_t i0, size_t i1) {
+  const double dx = q.x[i1] - q.x[i0], dy = q.y[i1] - q.y[i0], dz = q.z[i1] - q.z[i0];
+  return {dx, dy, dz, std::sqrt(dx * dx + dy * dy + dz * dz)};
+}
+
 /// Length and lengthening rate of path p from the points of updatePathPoints().
 inline PathKinematics pathKinematics(const State& s, const PathTable& P, size_t p) {
   PathKinematics k;
@@ -75,8 +84,7 @@ inline PathKinematics pathKinematics(const State& s, const PathTable& P, size_t 
   size_t i0 = static_cast<size_t>(P.slot[b]);
   for (size_t i = b + 1; i < e; ++i) {
     const size_t i1 = static_cast<size_t>(P.slot[i]);
-    const double dx = q.x[i1] - q.x[i0], dy = q.y[i1] - q.y[i0], dz = q.z[i1] - q.z[i0];
-    const double L = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const auto [dx, dy, dz, L] = slotSegment(q, i0, i1);
     k.length += L;
     if (L > 1e-15)
       k.rate +=
@@ -96,8 +104,7 @@ inline void applyPathTension(State& s, const PathTable& P, size_t p, double T) {
   size_t i0 = static_cast<size_t>(P.slot[b]);
   for (size_t i = b + 1; i < e; ++i) {
     const size_t i1 = static_cast<size_t>(P.slot[i]);
-    const double dx = q.x[i1] - q.x[i0], dy = q.y[i1] - q.y[i0], dz = q.z[i1] - q.z[i0];
-    const double L = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const auto [dx, dy, dz, L] = slotSegment(q, i0, i1);
     if (L > 1e-15) {
       const double c = T / L;  // on the first point of the segment, toward the second
       q.fx[i0] += c * dx;

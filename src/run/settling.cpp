@@ -12,13 +12,15 @@ namespace {
 // m/s or rad/s: the rate of a prescribed DOF at rest (the drives set it exactly, up to rounding)
 constexpr double kStillRate = 1e-12;
 
-// Times at which a piecewise-linear curve must be compared to know it is constant on [a, b]: the
-// ends and the knots between (a polygon is constant on an interval iff it is at those points).
-std::vector<double> checkTimes(const LoadCurve& c, double a, double b) {
-  std::vector<double> t{a, b};
+// True when f(t) holds at every time where a piecewise-linear curve must be compared to know it is
+// constant on [a, b]: the ends and the knots between (a polygon is constant on an interval iff it
+// is at those points). No allocation: the runner may ask after every step.
+template <class F>
+bool atCheckTimes(const LoadCurve& c, double a, double b, F f) {
+  if (!f(a) || !f(b)) return false;
   for (const double x : c.x())
-    if (x > a && x < b) t.push_back(x);
-  return t;
+    if (x > a && x < b && !f(x)) return false;
+  return true;
 }
 
 // A prescribed DOF holds still over [a, b]: zero rate and acceleration there (a displacement curve:
@@ -26,20 +28,16 @@ std::vector<double> checkTimes(const LoadCurve& c, double a, double b) {
 bool dofStill(const CompiledDof& d, const std::vector<LoadCurve>& curves, double t0, double a,
               double b) {
   if (d.kind == MotionKind::None || d.kind == MotionKind::Fixed || d.curve < 0) return true;
-  const LoadCurve& c = curves[static_cast<size_t>(d.curve)];
   const double x_a = prescribed::evalDof(d, curves, a, t0, 0.0, 0.0).x;
-  for (const double t : checkTimes(c, a, b)) {
+  return atCheckTimes(curves[static_cast<size_t>(d.curve)], a, b, [&](double t) {
     const prescribed::DofValue v = prescribed::evalDof(d, curves, t, t0, 0.0, 0.0);
-    if (v.v != 0.0 || v.a != 0.0 || v.x != x_a) return false;
-  }
-  return true;
+    return v.v == 0.0 && v.a == 0.0 && v.x == x_a;
+  });
 }
 
 bool curveConstant(const LoadCurve& c, double a, double b) {
   const double y = c.value(a);
-  for (const double t : checkTimes(c, a, b))
-    if (c.value(t) != y) return false;
-  return true;
+  return atCheckTimes(c, a, b, [&](double t) { return c.value(t) == y; });
 }
 
 bool activationConstant(const forces::activation::Source& src, double a, double b) {
